@@ -1,0 +1,57 @@
+"""The `ttp-drake` command: a tiny main; every command's work lives in the library.
+
+Each command module exposes `register(subparsers)`, adding its parser with
+`set_defaults(run=...)`; heavy imports (Drake, torch) happen inside `run`, so `ttp-drake
+generate` starts without loading a physics engine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from ttp_drake.errors import UserError
+
+# Modules that add commands, in the order `--help` lists them.
+COMMAND_MODULES: tuple[str, ...] = (
+    "ttp_drake.commands.demo",
+    "ttp_drake.commands.task",
+    "ttp_drake.commands.learning",
+    "ttp_drake.commands.station",
+    "ttp_drake.commands.perception",
+    "ttp_drake.bench",
+)
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="ttp-drake",
+        description="Transformer Task Planner on a Drake dishwasher-loading station.",
+    )
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for name in COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as e:
+            if e.name != name:
+                raise
+            continue  # a part of the project not built yet
+        module.register(sub)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        return int(args.run(args) or 0)
+    except UserError as e:
+        print(f"ttp-drake: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("ttp-drake: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

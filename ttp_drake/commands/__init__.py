@@ -1,0 +1,1 @@
+"""`ttp-drake` subcommands, one module per area; see `ttp_drake.cli`."""

@@ -1,0 +1,203 @@
+"""The kitchen in metres, defined once: counter, sink, dishwasher, racks, placement candidates.
+
+World frame W: z up, origin on the floor below the Panda's base; the robot faces +x. The
+dishwasher stands in front of the robot, its door hinged at the bottom of the front face
+(opening towards the robot), its two racks sliding along -x out over the open door. The
+counter is on the robot's left (+y), the sink on its right (-y). The Drake scene builds
+exactly these boxes, and a placement candidate here is a real pose inside a real rack.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from ttp_drake.task.categories import CATEGORY_NAMES, category
+
+RACKS: tuple[str, ...] = ("top", "bottom")
+# Plates and trays stand on edge between the rack's tines, as in a real dishwasher (their
+# face normal along the rack's y axis); cups, glasses and bowls stand upright.
+STAND_ON_EDGE: tuple[str, ...] = ("small_plate", "big_plate", "tray")
+_ON_EDGE_Q = (math.sqrt(0.5), math.sqrt(0.5), 0.0, 0.0)  # +90 deg about x: face normal -> y
+MAX_DISHES_PER_RACK = 8
+
+
+@dataclass(frozen=True)
+class Box2:
+    """An axis-aligned rectangle in the world xy plane."""
+
+    x_min: float
+    x_max: float
+    y_min: float
+    y_max: float
+
+    @property
+    def center(self) -> tuple[float, float]:
+        return 0.5 * (self.x_min + self.x_max), 0.5 * (self.y_min + self.y_max)
+
+    @property
+    def size(self) -> tuple[float, float]:
+        return self.x_max - self.x_min, self.y_max - self.y_min
+
+
+@dataclass(frozen=True)
+class RackSpec:
+    name: str
+    inner_size_m: tuple[float, float]  # depth (x), width (y) of the loading area
+    floor_z_m: float  # world height of the surface dishes stand on
+    center_in_x_m: float  # rack centre x when pushed in
+    travel_m: float  # slide distance from in to out (towards the robot, -x)
+    wall_height_m: float
+
+    def center_x_m(self, pulled_out: bool) -> float:
+        return self.center_in_x_m - (self.travel_m if pulled_out else 0.0)
+
+
+@dataclass(frozen=True)
+class DishwasherSpec:
+    front_x_m: float  # x of the front face (the door's hinge line)
+    width_m: float  # along y, centred on y = 0
+    depth_m: float  # along x
+    height_m: float
+    hinge_z_m: float
+    door_length_m: float  # from the hinge up to the door's top edge when closed
+    door_thickness_m: float
+    door_open_rad: float  # the door lies horizontal when open
+
+
+ROBOT_BASE_XYZ_M = (0.0, 0.0, 0.45)
+COUNTER = Box2(x_min=-0.25, x_max=0.75, y_min=0.30, y_max=0.95)
+COUNTER_TOP_Z_M = 0.45
+SINK = Box2(x_min=0.20, x_max=0.65, y_min=-0.80, y_max=-0.40)
+SINK_DEPTH_M = 0.20
+SINK_DROP_XYZ_M = (0.425, -0.60, 0.55)  # where a dish is let go above the sink
+
+DISHWASHER = DishwasherSpec(
+    front_x_m=0.78,
+    width_m=0.62,
+    depth_m=0.60,
+    height_m=0.70,
+    hinge_z_m=0.05,
+    door_length_m=0.60,
+    door_thickness_m=0.03,
+    door_open_rad=math.pi / 2,
+)
+
+_RACK_DEPTH, _RACK_WIDTH = 0.50, 0.56
+_RACK_IN_X = DISHWASHER.front_x_m + 0.02 + _RACK_DEPTH / 2
+RACK_SPECS: dict[str, RackSpec] = {
+    "bottom": RackSpec("bottom", (_RACK_DEPTH, _RACK_WIDTH), 0.10, _RACK_IN_X, 0.45, 0.06),
+    "top": RackSpec("top", (_RACK_DEPTH, _RACK_WIDTH), 0.40, _RACK_IN_X, 0.45, 0.06),
+}
+
+
+def rack(name: str) -> RackSpec:
+    try:
+        return RACK_SPECS[name]
+    except KeyError:
+        raise KeyError(f"unknown rack {name!r}; known: top, bottom") from None
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A placement pose for one category in one rack, in the rack frame (origin: floor centre)."""
+
+    index: int
+    rack: str
+    category: str
+    xy_m: tuple[float, float]
+
+    @property
+    def on_edge(self) -> bool:
+        return self.category in STAND_ON_EDGE
+
+    @property
+    def half_extents_m(self) -> tuple[float, float, float]:
+        """Half-extents along the rack's x, y, z as the dish stands there."""
+        hx, hy, hz = category(self.category).half_extents_m
+        return (hx, hz, hy) if self.on_edge else (hx, hy, hz)
+
+    @property
+    def footprint(self) -> Box2:
+        hx, hy, _ = self.half_extents_m
+        x, y = self.xy_m
+        return Box2(x - hx, x + hx, y - hy, y + hy)
+
+
+def _grid(length: float, half: float, stride: float) -> list[float]:
+    span = length / 2 - half
+    if span < 0:
+        return []
+    n = int(math.floor(2 * span / stride + 1e-9)) + 1
+    offset = (2 * span - (n - 1) * stride) / 2  # centre the grid in the rack
+    return [-span + offset + i * stride for i in range(n)]
+
+
+@lru_cache(maxsize=None)
+def candidates(rack_name: str, category_name: str) -> tuple[Candidate, ...]:
+    """The placement candidates of a category in a rack, in the expert's raster order.
+
+    A grid at half the dish's footprint (at least 8 cm, the tine pitch): neighbouring candidates overlap, so
+    a placed dish removes several, as in the original code (no fixed slots). Order: back of
+    the rack first (far from the robot, +x), then left to right (-y to +y).
+    """
+    spec = rack(rack_name)
+    probe = Candidate(0, rack_name, category_name, (0.0, 0.0))
+    hx, hy, _ = probe.half_extents_m
+    xs = _grid(spec.inner_size_m[0], hx, max(hx, 0.08))
+    ys = _grid(spec.inner_size_m[1], hy, max(hy, 0.08))
+    poses = [(x, y) for x in sorted(xs, reverse=True) for y in ys]
+    return tuple(Candidate(i, rack_name, category_name, p) for i, p in enumerate(poses))
+
+
+def overlaps(a: Box2, b: Box2, clearance_m: float = 0.005) -> bool:
+    return not (
+        a.x_max + clearance_m <= b.x_min
+        or b.x_max + clearance_m <= a.x_min
+        or a.y_max + clearance_m <= b.y_min
+        or b.y_max + clearance_m <= a.y_min
+    )
+
+
+def yaw_quaternion(yaw_rad: float) -> tuple[float, float, float, float]:
+    """Unit quaternion (w, x, y, z) of a rotation by `yaw_rad` about z."""
+    return (math.cos(yaw_rad / 2), 0.0, 0.0, math.sin(yaw_rad / 2))
+
+
+def rack_pose_W(rack_name: str, pulled_out: bool) -> np.ndarray:
+    """7-D pose (xyz + wxyz) of a rack's floor centre in the world."""
+    spec = rack(rack_name)
+    return np.array([spec.center_x_m(pulled_out), 0.0, spec.floor_z_m, 1.0, 0.0, 0.0, 0.0])
+
+
+def dish_in_rack_pose_W(c: Candidate, pulled_out: bool) -> np.ndarray:
+    """7-D world pose of a dish resting on candidate `c` (its centre, half its height up)."""
+    spec = rack(c.rack)
+    z = spec.floor_z_m + c.half_extents_m[2]
+    x = spec.center_x_m(pulled_out) + c.xy_m[0]
+    q = _ON_EDGE_Q if c.on_edge else (1.0, 0.0, 0.0, 0.0)
+    return np.array([x, c.xy_m[1], z, *q])
+
+
+def door_pose_W(is_open: bool) -> np.ndarray:
+    """7-D pose of the door's hinge frame: rotation about -y by the opening angle."""
+    angle = DISHWASHER.door_open_rad if is_open else 0.0
+    # Opening swings the top edge towards the robot (-x): a rotation about -y.
+    q = (math.cos(angle / 2), 0.0, -math.sin(angle / 2), 0.0)
+    return np.array([DISHWASHER.front_x_m, 0.0, DISHWASHER.hinge_z_m, *q])
+
+
+def sink_pose_W() -> np.ndarray:
+    return np.array([*SINK_DROP_XYZ_M, 1.0, 0.0, 0.0, 0.0])
+
+
+# Token extents of the dishwasher's parts, so the planner can tell them from dishes.
+DOOR_EXTENTS_M = (DISHWASHER.door_thickness_m, DISHWASHER.width_m, DISHWASHER.door_length_m)
+RACK_EXTENTS_M = (_RACK_DEPTH, _RACK_WIDTH, 0.06)
+
+
+def all_candidates() -> dict[tuple[str, str], tuple[Candidate, ...]]:
+    return {(r, c): candidates(r, c) for r in RACKS for c in CATEGORY_NAMES}
