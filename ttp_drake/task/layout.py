@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
@@ -69,7 +69,7 @@ class DishwasherSpec:
 
 
 ROBOT_BASE_XYZ_M = (0.0, 0.0, 0.45)
-COUNTER = Box2(x_min=-0.25, x_max=0.75, y_min=0.30, y_max=0.95)
+COUNTER = Box2(x_min=-0.45, x_max=0.75, y_min=0.30, y_max=1.15)
 COUNTER_TOP_Z_M = 0.45
 SINK = Box2(x_min=0.20, x_max=0.65, y_min=-0.80, y_max=-0.40)
 SINK_DEPTH_M = 0.20
@@ -136,7 +136,7 @@ def _grid(length: float, half: float, stride: float) -> list[float]:
     return [-span + offset + i * stride for i in range(n)]
 
 
-@lru_cache(maxsize=None)
+@cache
 def candidates(rack_name: str, category_name: str) -> tuple[Candidate, ...]:
     """The placement candidates of a category in a rack, in the expert's raster order.
 

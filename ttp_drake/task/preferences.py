@@ -26,7 +26,7 @@ from __future__ import annotations
 import hashlib
 import itertools
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import yaml
@@ -152,7 +152,7 @@ def dump(prefs: list[Preference]) -> str:
     return yaml.safe_dump([p.to_json() for p in prefs], sort_keys=False)
 
 
-@lru_cache(maxsize=None)
+@cache
 def space() -> tuple[Preference, ...]:
     """Every preference of the Table 1 space (1,344), in a canonical order."""
     out = []
@@ -178,7 +178,7 @@ def _rank(p: Preference) -> str:
     return hashlib.sha256(p.canonical_name.encode()).hexdigest()
 
 
-@lru_cache(maxsize=None)
+@cache
 def _split() -> tuple[tuple[Preference, ...], tuple[Preference, ...]]:
     ranked = sorted(space(), key=_rank)
     table1 = {p.canonical_name for p in TABLE_1}

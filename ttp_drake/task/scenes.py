@@ -11,8 +11,8 @@ from ttp_drake.task.categories import CATEGORY_NAMES, category
 from ttp_drake.task.state import Dish, State
 
 MAX_PER_CATEGORY = 5  # as in the original generator
-DISHES_RANGE = {"full": (6, 14), "dynamic": (6, 14), "more_objects": (15, 20)}
-_YAWS = (0.0, math.pi / 2, math.pi, -math.pi / 2)
+DISHES_RANGE = {"full": (6, 14), "dynamic": (6, 14), "more_objects": (15, 18)}
+GRID_M = 0.02
 
 
 def counter_pose(x: float, y: float, yaw: float, category_name: str) -> tuple[float, ...]:
@@ -21,35 +21,42 @@ def counter_pose(x: float, y: float, yaw: float, category_name: str) -> tuple[fl
 
 
 def random_scene(rng: np.random.Generator, num_dishes: int, margin_m: float = 0.01) -> State:
-    """`num_dishes` dishes (at most 5 per category) at free, axis-aligned spots on the counter."""
+    """`num_dishes` dishes (at most 5 per category) at random free spots on the counter.
+
+    Dishes are axis-aligned (yaw a multiple of 90 degrees); each takes a uniformly random
+    spot among the free ones on a 2 cm grid, largest dishes first.
+    """
     if not 1 <= num_dishes <= MAX_PER_CATEGORY * len(CATEGORY_NAMES):
         raise ValueError(f"num_dishes must be 1..{MAX_PER_CATEGORY * len(CATEGORY_NAMES)}")
     pool = [c for c in CATEGORY_NAMES for _ in range(MAX_PER_CATEGORY)]
-    for _attempt in range(100):
+    c = layout.COUNTER
+    gx, gy = np.meshgrid(np.arange(c.x_min, c.x_max, GRID_M), np.arange(c.y_min, c.y_max, GRID_M))
+    gx, gy = gx.ravel(), gy.ravel()
+    for _attempt in range(20):
         cats = [pool[i] for i in rng.choice(len(pool), size=num_dishes, replace=False)]
-        # Large dishes first: they are the hard ones to fit.
         order = sorted(range(num_dishes), key=lambda i: -np.prod(category(cats[i]).footprint_half_m))
-        boxes: list[layout.Box2] = []
+        boxes: list[tuple[float, float, float, float]] = []
         poses: dict[int, tuple[float, ...]] = {}
         for i in order:
-            placed = False
-            for _try in range(200):
-                yaw = _YAWS[rng.integers(4)]
-                hx, hy = category(cats[i]).footprint_half_m
-                if abs(math.sin(yaw)) > 0.5:
-                    hx, hy = hy, hx
-                c = layout.COUNTER
-                x = rng.uniform(c.x_min + hx + margin_m, c.x_max - hx - margin_m)
-                y = rng.uniform(c.y_min + hy + margin_m, c.y_max - hy - margin_m)
-                box = layout.Box2(x - hx, x + hx, y - hy, y + hy)
-                if not any(layout.overlaps(box, b, margin_m) for b in boxes):
-                    boxes.append(box)
-                    poses[i] = counter_pose(x, y, yaw, cats[i])
-                    placed = True
-                    break
-            if not placed:
+            turn = int(rng.integers(4))
+            yaw = (0.0, math.pi / 2, math.pi, -math.pi / 2)[turn]
+            hx, hy = category(cats[i]).footprint_half_m
+            if turn % 2:
+                hx, hy = hy, hx
+            ok = (gx - hx >= c.x_min + margin_m) & (gx + hx <= c.x_max - margin_m)
+            ok &= (gy - hy >= c.y_min + margin_m) & (gy + hy <= c.y_max - margin_m)
+            for (bx0, bx1, by0, by1) in boxes:
+                ok &= (gx + hx + margin_m <= bx0) | (bx1 + margin_m <= gx - hx) | \
+                      (gy + hy + margin_m <= by0) | (by1 + margin_m <= gy - hy)
+            free = np.flatnonzero(ok)
+            if free.size == 0:
                 break
+            # Uniform over free spots; after many failures, pack tightly (nearest a corner).
+            k = free[rng.integers(free.size)] if _attempt < 10 else free[np.argmin(gx[free] + gy[free])]
+            x, y = float(gx[k]), float(gy[k])
+            boxes.append((x - hx, x + hx, y - hy, y + hy))
+            poses[i] = counter_pose(x, y, yaw, cats[i])
         else:
-            dishes = [Dish(id=i, category=cats[i], pose_counter=poses[i]) for i in range(num_dishes)]
-            return State(dishes=dishes)
+            return State(dishes=[Dish(id=i, category=cats[i], pose_counter=poses[i])
+                                 for i in range(num_dishes)])
     raise RuntimeError(f"could not fit {num_dishes} dishes on the counter")

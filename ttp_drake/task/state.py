@@ -94,9 +94,14 @@ class State:
     def in_rack(self, rack_name: str) -> list[Dish]:
         return [d for d in self.dishes if d.location == rack_name]
 
-    def remaining_candidates(self, rack_name: str, category_name: str) -> list[Candidate]:
-        """Candidates of a category in a rack that no placed dish overlaps (empty when full)."""
-        placed = self.in_rack(rack_name)
+    def remaining_candidates(
+        self, rack_name: str, category_name: str, moving: int | None = None
+    ) -> list[Candidate]:
+        """Candidates of a category in a rack that no placed dish overlaps (empty when full).
+
+        `moving`: the id of a dish being taken out of this rack, which frees its own place.
+        """
+        placed = [d for d in self.in_rack(rack_name) if d.id != moving]
         if len(placed) >= MAX_DISHES_PER_RACK:
             return []
         boxes = [layout.candidates(rack_name, d.category)[d.candidate].footprint for d in placed]
@@ -140,15 +145,19 @@ class State:
         d = self.dish(int(a.target))
         if not d.visible:
             raise InfeasibleAction(f"dish {d.id} is not visible yet")
-        if d.location != "counter":
-            raise InfeasibleAction(f"dish {d.id} is already in the {d.location}")
+        if d.location == "sink":
+            raise InfeasibleAction(f"dish {d.id} is already in the sink")
+        if d.location in RACKS and not self.rack_out[d.location]:
+            # A person may take a dish back out of a pulled-out rack; never from a closed one.
+            raise InfeasibleAction(f"dish {d.id} is in the {d.location} rack, which is pushed in")
         if a.kind == "sink":
             return
         if a.rack not in RACKS:
             raise InfeasibleAction(f"unknown rack {a.rack!r}")
         if not self.rack_out[a.rack]:
             raise InfeasibleAction(f"the {a.rack} rack is loaded only when pulled out")
-        if not any(c.index == a.candidate for c in self.remaining_candidates(a.rack, d.category)):
+        free = self.remaining_candidates(a.rack, d.category, moving=d.id)
+        if not any(c.index == a.candidate for c in free):
             raise InfeasibleAction(
                 f"candidate {a.candidate} of {d.category} in the {a.rack} rack is taken or full"
             )

@@ -1,0 +1,50 @@
+import numpy as np
+import pytest
+
+from ttp_drake.task import layout
+from ttp_drake.task.categories import BY_NAME, CATEGORY_NAMES, extents_m, palette
+
+
+def test_sizes_are_the_papers_converted_to_z_up():
+    # facts section 1: big_plate half-extents x, y(up), z = 0.125, 0.013, 0.131
+    assert BY_NAME["big_plate"].half_extents_m == (0.125, 0.131, 0.013)
+    assert BY_NAME["glass"].height_m == pytest.approx(0.138)
+    assert np.allclose(extents_m("cup"), [0.15, 0.108, 0.11])
+
+
+def test_palette_colours_are_distinct():
+    cols = np.array(list(palette().values()))
+    d = np.linalg.norm(cols[:, None] - cols[None], axis=-1)
+    assert d[~np.eye(len(cols), dtype=bool)].min() > 0.3
+
+
+@pytest.mark.parametrize("rack", layout.RACKS)
+@pytest.mark.parametrize("cat", CATEGORY_NAMES)
+def test_candidates_lie_inside_the_rack(rack, cat):
+    spec = layout.rack(rack)
+    cands = layout.candidates(rack, cat)
+    assert len(cands) >= 4
+    for c in cands:
+        f = c.footprint
+        assert -spec.inner_size_m[0] / 2 - 1e-9 <= f.x_min and f.x_max <= spec.inner_size_m[0] / 2 + 1e-9
+        assert -spec.inner_size_m[1] / 2 - 1e-9 <= f.y_min and f.y_max <= spec.inner_size_m[1] / 2 + 1e-9
+
+
+def test_candidates_overlap_their_neighbours():
+    # no fixed slots: placing a dish removes more candidates than its own
+    cands = layout.candidates("top", "cup")
+    assert sum(layout.overlaps(cands[0].footprint, c.footprint) for c in cands) > 2
+
+
+def test_bottom_rack_dishes_clear_the_top_rack():
+    for cat in CATEGORY_NAMES:
+        c = layout.candidates("bottom", cat)[0]
+        top_of_dish = layout.rack("bottom").floor_z_m + 2 * c.half_extents_m[2]
+        assert top_of_dish < layout.rack("top").floor_z_m, cat
+
+
+def test_pulled_out_rack_moves_its_dish_towards_the_robot():
+    c = layout.candidates("bottom", "big_bowl")[0]
+    p_in, p_out = layout.dish_in_rack_pose_W(c, False), layout.dish_in_rack_pose_W(c, True)
+    assert p_in[0] - p_out[0] == pytest.approx(layout.rack("bottom").travel_m)
+    assert p_out[2] == pytest.approx(layout.rack("bottom").floor_z_m + 0.050)

@@ -1,0 +1,30 @@
+"""Task-domain generator throughput: 700 full-visibility sessions (7 preferences x 100)."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import time
+
+
+def add_arguments(p) -> None:
+    p.add_argument("--sessions-per-preference", type=int, default=100)
+    p.add_argument("--workers", type=int, default=None)
+
+
+def run(args) -> dict:
+    from ttp_drake.task import preferences
+    from ttp_drake.task.generate import generate
+
+    prefs = list(preferences.training())
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        r = generate(tmp, prefs, args.sessions_per_preference, "full", seed=0,
+                     workers=args.workers, progress=False)
+        seconds = time.perf_counter() - t0
+    return {
+        "sessions": r.written,
+        "seconds": seconds,
+        "sessions_per_s": r.written / seconds,
+        "workers": args.workers or os.cpu_count(),
+    }
