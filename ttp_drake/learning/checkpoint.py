@@ -1,0 +1,137 @@
+"""Checkpoint directories (architecture section 3): `model.safetensors` (state dict only),
+`config.yaml` (the architecture, and the training recipe that made it), `card.md` and
+`card.json` (training preferences, data size, commands, metrics), and, while training,
+`trainer_state.pt` (model, optimiser, scheduler, position in the data stream, curves;
+tensors and plain values only, read with `torch.load(weights_only=True)`). Every file is
+written atomically.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+from pathlib import Path
+
+import torch
+from safetensors.torch import load as st_load
+from safetensors.torch import save as st_save
+from torch import nn
+
+from ttp_drake.errors import UserError
+from ttp_drake.io import write_bytes_atomic, write_json_atomic, write_text_atomic
+from ttp_drake.learning import config as config_mod
+from ttp_drake.learning.config import Config, ModelConfig
+from ttp_drake.learning.model import build
+
+MODEL_FILE = "model.safetensors"
+CONFIG_FILE = "config.yaml"
+STATE_FILE = "trainer_state.pt"
+CARD_JSON = "card.json"
+CARD_MD = "card.md"
+
+
+def save_model(out: Path, model: nn.Module) -> None:
+    sd = {k: v.detach().cpu().contiguous() for k, v in model.state_dict().items()}
+    write_bytes_atomic(out / MODEL_FILE, st_save(sd))
+
+
+def save_config(out: Path, cfg: Config) -> None:
+    write_text_atomic(out / CONFIG_FILE, config_mod.to_yaml(cfg))
+
+
+def load_model(ckpt: str | Path) -> tuple[nn.Module, ModelConfig, dict]:
+    """Rebuild a model from a checkpoint directory: (model in eval mode, its config, card)."""
+    ckpt = Path(ckpt)
+    if not ckpt.is_dir():
+        raise UserError(f"{ckpt}: checkpoint directory does not exist")
+    for f in (MODEL_FILE, CONFIG_FILE):
+        if not (ckpt / f).is_file():
+            raise UserError(f"{ckpt}: not a checkpoint (missing {f})")
+    cfg = config_mod.load_model_config(ckpt / CONFIG_FILE)
+    model = build(cfg)
+    sd = st_load((ckpt / MODEL_FILE).read_bytes())
+    try:
+        model.load_state_dict(sd)
+    except RuntimeError as e:
+        raise UserError(f"{ckpt / MODEL_FILE}: weights do not fit {ckpt / CONFIG_FILE}: "
+                        f"{str(e).splitlines()[0]}") from None
+    model.eval()
+    card = read_card(ckpt)
+    return model, cfg, card
+
+
+def read_card(ckpt: Path) -> dict:
+    p = Path(ckpt) / CARD_JSON
+    if not p.is_file():
+        return {}
+    try:
+        return json.loads(p.read_text())
+    except json.JSONDecodeError as e:
+        raise UserError(f"{p}: not valid JSON: {e.msg}") from None
+
+
+def save_state(out: Path, state: dict) -> None:
+    buf = io.BytesIO()
+    torch.save(state, buf)
+    write_bytes_atomic(out / STATE_FILE, buf.getvalue())
+
+
+def load_state(out: Path) -> dict | None:
+    p = out / STATE_FILE
+    if not p.is_file():
+        return None
+    return torch.load(p, weights_only=True, map_location="cpu")
+
+
+def write_card(out: Path, card: dict) -> None:
+    write_json_atomic(out / CARD_JSON, card)
+    write_text_atomic(out / CARD_MD, card_markdown(card))
+
+
+def _fmt(v) -> str:
+    return f"{v:.4f}" if isinstance(v, float) else str(v)
+
+
+def card_markdown(card: dict) -> str:
+    lines = [f"# Model card: {card.get('name', 'checkpoint')}", ""]
+    if card.get("description"):
+        lines += [card["description"], ""]
+    m = card.get("model", {})
+    lines += ["## Model", "", f"- kind: {m.get('kind')}, parameters: {card.get('parameters')}",
+              f"- config: `config.yaml` (instance embedding {card.get('d_model')})", ""]
+    d = card.get("data", {})
+    lines += ["## Training data", "",
+              f"- data directory: `{d.get('dir')}`",
+              f"- sessions: {d.get('sessions')} ({d.get('train_sessions')} train, "
+              f"{d.get('val_sessions')} validation), decisions: {d.get('decisions')}",
+              f"- training preferences ({len(d.get('train_preferences', []))}): "
+              + ", ".join(d.get("train_preferences", [])[:12])
+              + (" ..." if len(d.get("train_preferences", [])) > 12 else ""),
+              f"- validation split: {d.get('val_split')}; validation preferences: "
+              + ", ".join(d.get("val_preferences", [])[:12]),
+              "- unseen-test preferences (preferences.unseen_test()) used in training: "
+              + str(d.get("unseen_test_used", "unknown")), ""]
+    t = card.get("training", {})
+    lines += ["## Training", "", f"- optimiser: {t.get('optimizer')}, updates: {t.get('updates')}, "
+              f"epochs: {_fmt(t.get('epochs'))}, wall time: {_fmt(t.get('elapsed_s'))} s, "
+              f"threads: {t.get('threads')}, processes: {t.get('world_size')}",
+              f"- stopped because: {t.get('stop_reason')}",
+              f"- best validation: {json.dumps(t.get('best_val', {}))}", ""]
+    cmds = card.get("commands", [])
+    if cmds:
+        lines += ["## Commands", ""] + [f"    {c}" for c in cmds] + [""]
+    ev = card.get("evaluations", {})
+    if ev:
+        keys = ["packing_efficiency", "inverse_edit_distance", "temporal_efficiency",
+                "category_accuracy", "invalid_rate"]
+        lines += ["## Evaluation (closed loop, `ttp-drake evaluate`)", "",
+                  "| setting | policy | episodes | " + " | ".join(keys) + " |",
+                  "|---|---|---|" + "---|" * len(keys)]
+        for setting, rep in ev.items():
+            for pol, row in rep.get("policies", {}).items():
+                lines.append(f"| {setting} | {pol} | {row.get('episodes')} | "
+                             + " | ".join(_fmt(row.get(k)) for k in keys) + " |")
+        lines += [""] + [f"- {s}: `{r.get('command')}`" for s, r in ev.items()] + [""]
+    if card.get("notes"):
+        lines += ["## Notes", ""] + [f"- {n}" for n in card["notes"]] + [""]
+    return "\n".join(lines)

@@ -1,0 +1,35 @@
+"""Argument definitions of `ttp-drake train` and `ttp-drake evaluate` (torch-free, so the
+CLI starts without importing torch)."""
+
+from __future__ import annotations
+
+import argparse
+
+SETTINGS = ("seen", "unseen_preferences", "more_objects", "dynamic")
+
+
+def add_train_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--data", required=True, help="directory of sessions (ttp-drake generate --out)")
+    p.add_argument("--out", required=True, help="checkpoint directory to write")
+    p.add_argument("--resume", action="store_true", help="continue from the checkpoint's trainer state")
+    p.add_argument("--config", help="YAML with model: and train: sections (default: the paper's sizes "
+                                    "and recipe)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def add_evaluate_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--checkpoint", default="models/ttp", help="checkpoint directory")
+    p.add_argument("--setting", choices=SETTINGS, required=True)
+    p.add_argument("--preferences", help="preference YAML to evaluate instead of the setting's own")
+    p.add_argument("--num-preferences", type=int, default=20,
+                   help="how many of the setting's preferences (ignored with --preferences)")
+    p.add_argument("--episodes", type=int, default=5, help="episodes per preference")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", metavar="OUT", help="write the report as one JSON object")
+    p.add_argument("--baselines", action="store_true",
+                   help="also roll out the expert, random-feasible and GNN-IL policies")
+    p.add_argument("--gnn-checkpoint", default="models/gnn_il", help="GNN-IL checkpoint for --baselines")
+    p.add_argument("--update-card", action="store_true",
+                   help="record the results in the checkpoint's card.json and card.md")
+    p.add_argument("--threads", type=int, default=1, help="torch threads")
+    p.add_argument("--no-progress", action="store_true")

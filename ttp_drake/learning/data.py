@@ -1,0 +1,192 @@
+"""The paired-session dataset: a session as prompt, another session of the same preference
+as situation, streamed and deterministic for a seed.
+
+Sessions are read from `DIR/<preference canonical name>/sess_*.json` (what `ttp-drake
+generate` writes) and turned into token sequences once. The stream never materialises the
+pairs: epoch e visits every session once as situation, in the order of a permutation drawn
+from (seed, e); the prompt of each is another session of its preference drawn from
+(seed, e, position); of the situation's decisions, `decisions_per_pair` are sampled. The
+batch of update u is a pure function of (seed, u), so a resumed run sees exactly the data
+an uninterrupted one would.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import Tensor
+from tqdm import tqdm
+
+from ttp_drake.errors import UserError
+from ttp_drake.learning.policy import Prompt, prompt_from_steps
+from ttp_drake.learning.tensors import Seq, TokenBatch, collate, decision_seqs, prompt_seq
+from ttp_drake.task.session import Session
+
+
+@dataclass
+class SessionSample:
+    preference: str  # canonical name
+    path: str
+    prompt: Seq  # this session's choices, as a prompt
+    decisions: list[Seq]  # this session's decisions, as a situation
+
+
+def session_prompt(session: Session) -> Prompt:
+    return prompt_from_steps([s.state for s in session.steps], session.actions, session.preference)
+
+
+def sample_of(session: Session, path: str = "", by_category: bool = True) -> SessionSample:
+    prompt = session_prompt(session)
+    decisions = [d for st in prompt.steps for d in decision_seqs(st, by_category)]
+    return SessionSample(session.preference.canonical_name, path, prompt_seq(prompt), decisions)
+
+
+def session_files(data_dir: str | Path) -> dict[str, list[Path]]:
+    """Preference canonical name -> its session files, sorted; UserError if there are none."""
+    root = Path(data_dir)
+    if not root.is_dir():
+        raise UserError(f"{root}: data directory does not exist")
+    out: dict[str, list[Path]] = {}
+    for d in sorted(p for p in root.iterdir() if p.is_dir()):
+        files = sorted(d.glob("sess_*.json"))
+        if files:
+            out[d.name] = files
+    if not out:
+        raise UserError(f"{root}: no session files (expected {root}/<preference>/sess_*.json)")
+    return out
+
+
+def load_samples(data_dir: str | Path, by_category: bool = True,
+                 progress: bool = True) -> dict[str, list[SessionSample]]:
+    files = session_files(data_dir)
+    total = sum(len(v) for v in files.values())
+    out: dict[str, list[SessionSample]] = {}
+    with tqdm(total=total, desc="loading sessions", unit="session", disable=not progress,
+              leave=False) as bar:
+        for pref, paths in files.items():
+            samples = []
+            for p in paths:
+                s = Session.load(p)
+                if s.preference.canonical_name != pref:
+                    raise UserError(f"{p}: preference {s.preference.canonical_name!r} does not match "
+                                    f"its directory {pref!r}")
+                samples.append(sample_of(s, str(p), by_category))
+                bar.update()
+            out[pref] = samples
+    return out
+
+
+@dataclass
+class Pair:
+    prompt: SessionSample
+    situation: SessionSample
+    decisions: list[int]  # indices into situation.decisions
+
+
+class PairStream:
+    """Deterministic, streamed prompt-situation pairs (see the module docstring)."""
+
+    def __init__(self, samples: dict[str, list[SessionSample]], seed: int, batch_pairs: int,
+                 decisions_per_pair: int):
+        self.samples = samples
+        self.items = [(p, i) for p in sorted(samples) for i in range(len(samples[p]))]
+        if not self.items:
+            raise UserError("no training sessions")
+        self.seed, self.batch_pairs, self.k = seed, batch_pairs, decisions_per_pair
+        self._perm_cache: dict[int, np.ndarray] = {}
+
+    def __len__(self) -> int:
+        return len(self.items)
+
+    def _perm(self, epoch: int) -> np.ndarray:
+        if epoch not in self._perm_cache:
+            self._perm_cache = {epoch: np.random.default_rng([self.seed, epoch]).permutation(len(self.items))}
+        return self._perm_cache[epoch]
+
+    def pair_at(self, position: int) -> Pair:
+        """The pair at a global stream position."""
+        epoch, pos = divmod(position, len(self.items))
+        pref, i = self.items[self._perm(epoch)[pos]]
+        rng = np.random.default_rng([self.seed, epoch, pos])
+        sessions = self.samples[pref]
+        j = i
+        if len(sessions) > 1:
+            j = int(rng.integers(len(sessions) - 1))
+            j += j >= i  # any session of the preference but the situation itself
+        sit = sessions[i]
+        n = len(sit.decisions)
+        dec = sorted(rng.choice(n, size=min(self.k, n), replace=False).tolist())
+        return Pair(sessions[j], sit, dec)
+
+    def batch(self, update: int) -> list[Pair]:
+        return [self.pair_at(update * self.batch_pairs + b) for b in range(self.batch_pairs)]
+
+    def epoch_of(self, update: int) -> float:
+        return update * self.batch_pairs / len(self.items)
+
+
+def validation_pairs(samples: dict[str, list[SessionSample]], seed: int, limit: int) -> list[Pair]:
+    """Fixed validation pairs: every session as situation (all its decisions) with a prompt
+    drawn once from (seed, 'val'); at most `limit`, spread over the preferences."""
+    rng = np.random.default_rng([seed, 7919])
+    pairs = []
+    prefs = sorted(samples)
+    longest = max(len(samples[p]) for p in prefs) if prefs else 0
+    for i in range(longest):
+        for p in prefs:
+            ss = samples[p]
+            if i >= len(ss):
+                continue
+            j = i
+            if len(ss) > 1:
+                j = int(rng.integers(len(ss) - 1))
+                j += j >= i
+            pairs.append(Pair(ss[j], ss[i], list(range(len(ss[i].decisions)))))
+            if len(pairs) >= limit:
+                return pairs
+    return pairs
+
+
+@dataclass
+class Batch:
+    prompt: TokenBatch
+    decisions: TokenBatch
+    pair_index: Tensor  # (N,) which prompt each decision belongs to
+    pref_index: Tensor  # (B,) index of the pair's preference in the vocabulary, -1 if unknown
+
+
+def make_batch(pairs: list[Pair], vocab: dict[str, int]) -> Batch:
+    prompts = collate([p.prompt.prompt for p in pairs])
+    seqs, owner = [], []
+    for b, p in enumerate(pairs):
+        for i in p.decisions:
+            seqs.append(p.situation.decisions[i])
+            owner.append(b)
+    return Batch(prompts, collate(seqs), torch.tensor(owner, dtype=torch.long),
+                 torch.tensor([vocab.get(p.situation.preference, -1) for p in pairs], dtype=torch.long))
+
+
+def split(samples: dict[str, list[SessionSample]], mode: str, fraction: float, seed: int):
+    """(train, val): by held-out preferences, or by held-out sessions of every preference."""
+    prefs = sorted(samples)
+    if mode == "preferences":
+        n_val = max(1, round(fraction * len(prefs)))
+        if n_val >= len(prefs):
+            raise UserError(f"val_split preferences needs at least 2 preferences, got {len(prefs)}")
+        order = np.random.default_rng([seed, 31]).permutation(len(prefs))
+        val_names = {prefs[i] for i in order[:n_val]}
+        return ({p: samples[p] for p in prefs if p not in val_names},
+                {p: samples[p] for p in prefs if p in val_names})
+    train, val = {}, {}
+    for p in prefs:
+        ss = samples[p]
+        n_val = max(1, round(fraction * len(ss))) if len(ss) >= 3 else 0
+        train[p] = ss[: len(ss) - n_val]
+        if n_val:
+            val[p] = ss[len(ss) - n_val:]
+    if not val:
+        val = {p: ss[-1:] for p, ss in samples.items()}
+    return train, val

@@ -1,0 +1,247 @@
+"""The TTP model (prompt encoder with slot attention, situation decoder, pointer head) and
+the GNN-IL baseline (attention over the situation's instances with a one-hot preference).
+
+Instance embedding (facts section 2): category (bounding-box extents through Fourier
+features and an MLP), pose (7-D through Fourier features and an MLP), timestep (learned,
+Fourier or none) and the reality marker, concatenated to `d_model`.
+
+Masks: a token attends to the tokens of its own and of earlier timesteps (the paper's
+autoregressive masks), never to padding. In the prompt that makes step t see steps <= t; a
+situation decision holds one timestep, so it sees all of itself.
+
+Pointer head: logits over the decision's tokens = scaled dot product between the `<act>`
+token's output and every token's output; tokens that are not choosable get -inf.
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+from torch import Tensor, nn
+
+from ttp_drake.learning.config import ModelConfig
+from ttp_drake.learning.tensors import TokenBatch
+from ttp_drake.task import layout
+from ttp_drake.task.categories import CATEGORY_NAMES, extents_m
+
+NUM_MARKERS = 4
+_KNOWN_EXTENTS = [extents_m(c) for c in CATEGORY_NAMES] + [
+    list(layout.DOOR_EXTENTS_M), list(layout.RACK_EXTENTS_M)]
+
+
+class FourierFeatures(nn.Module):
+    """x -> [x, sin(2^k pi x), cos(2^k pi x)] for k < num_bands, then a 2-layer MLP."""
+
+    def __init__(self, in_dim: int, num_bands: int, out_dim: int):
+        super().__init__()
+        self.register_buffer("freqs", math.pi * 2.0 ** torch.arange(num_bands, dtype=torch.float32))
+        n = in_dim * (1 + 2 * num_bands)
+        self.mlp = nn.Sequential(nn.Linear(n, out_dim), nn.ReLU(), nn.Linear(out_dim, out_dim))
+
+    def forward(self, x: Tensor) -> Tensor:  # (..., in_dim) -> (..., out_dim)
+        xf = x.unsqueeze(-1) * self.freqs  # (..., in_dim, bands)
+        feats = torch.cat([x, xf.sin().flatten(-2), xf.cos().flatten(-2)], dim=-1)
+        return self.mlp(feats)
+
+
+class PlainMLP(nn.Module):
+    def __init__(self, in_dim: int, out_dim: int):
+        super().__init__()
+        self.mlp = nn.Sequential(nn.Linear(in_dim, out_dim), nn.ReLU(), nn.Linear(out_dim, out_dim))
+
+    def forward(self, x: Tensor) -> Tensor:  # (..., in_dim) -> (..., out_dim)
+        return self.mlp(x)
+
+
+class CategoryOneHot(nn.Module):
+    """Discrete category labels (the ablation): extents matched to the known ones, embedded."""
+
+    def __init__(self, out_dim: int):
+        super().__init__()
+        self.register_buffer("known", torch.tensor(_KNOWN_EXTENTS, dtype=torch.float32))
+        self.emb = nn.Embedding(len(_KNOWN_EXTENTS) + 1, out_dim)
+
+    def forward(self, x: Tensor) -> Tensor:  # (..., 3) -> (..., out_dim)
+        d = (x.unsqueeze(-2) - self.known).abs().amax(-1)  # (..., K)
+        best = d.argmin(-1)
+        idx = torch.where(d.gather(-1, best.unsqueeze(-1)).squeeze(-1) < 1e-4, best + 1, 0)
+        return self.emb(idx)
+
+
+class TimestepEncoding(nn.Module):
+    def __init__(self, kind: str, dim: int, max_timestep: int):
+        super().__init__()
+        self.kind, self.dim, self.max_t = kind, dim, max_timestep
+        if kind == "learned":
+            self.emb = nn.Embedding(max_timestep, dim)
+        elif kind == "fourier":
+            half = dim // 2
+            self.register_buffer(
+                "freqs", torch.exp(-math.log(4.0 * max_timestep) * torch.arange(half) / max(half, 1)))
+            self.proj = nn.Linear(2 * half, dim)
+
+    def forward(self, t: Tensor) -> Tensor:  # (...,) long -> (..., dim)
+        t = t.clamp(0, self.max_t - 1)
+        if self.kind == "learned":
+            return self.emb(t)
+        if self.kind == "fourier":
+            a = t.unsqueeze(-1).float() * self.freqs
+            return self.proj(torch.cat([a.sin(), a.cos()], -1))
+        return torch.zeros(*t.shape, self.dim, device=t.device)
+
+
+class InstanceEncoder(nn.Module):
+    """Token attributes -> instance embedding of size d_model."""
+
+    def __init__(self, cfg: ModelConfig):
+        super().__init__()
+        if cfg.category_encoding == "fourier":
+            self.category = FourierFeatures(3, cfg.category_bands, cfg.category_dim)
+        elif cfg.category_encoding == "mlp":
+            self.category = PlainMLP(3, cfg.category_dim)
+        else:
+            self.category = CategoryOneHot(cfg.category_dim)
+        self.pose = (FourierFeatures(7, cfg.pose_bands, cfg.pose_dim) if cfg.pose_encoding == "fourier"
+                     else PlainMLP(7, cfg.pose_dim))
+        self.timestep = TimestepEncoding(cfg.timestep_encoding, cfg.temporal_dim, cfg.max_timestep)
+        self.marker = nn.Embedding(NUM_MARKERS, cfg.marker_dim)
+        self.norm = nn.LayerNorm(cfg.d_model)
+
+    def forward(self, b: TokenBatch) -> Tensor:  # -> (B, L, d_model)
+        x = torch.cat([self.category(b.extents), self.pose(b.pose), self.timestep(b.timestep),
+                       self.marker(b.marker)], dim=-1)
+        return self.norm(x) * b.valid.unsqueeze(-1)
+
+
+def attention_mask(valid: Tensor, timestep: Tensor, num_heads: int) -> Tensor:
+    """(B*heads, L, L) bool, True = may NOT attend: keys of later timesteps or padding.
+    Every token may attend to itself, so no row is empty."""
+    allowed = valid.unsqueeze(1) & (timestep.unsqueeze(1) <= timestep.unsqueeze(2))
+    allowed |= torch.eye(valid.shape[1], dtype=torch.bool, device=valid.device)
+    return (~allowed).repeat_interleave(num_heads, dim=0)
+
+
+class SlotAttention(nn.Module):
+    """Slot attention (Locatello et al. 2020) with learned initial slots (deterministic)."""
+
+    def __init__(self, dim: int, num_slots: int, iters: int, hidden: int):
+        super().__init__()
+        self.iters = iters
+        self.slots0 = nn.Parameter(torch.randn(1, num_slots, dim) / math.sqrt(dim))
+        self.norm_in, self.norm_slots, self.norm_mlp = nn.LayerNorm(dim), nn.LayerNorm(dim), nn.LayerNorm(dim)
+        self.q = nn.Linear(dim, dim, bias=False)
+        self.k = nn.Linear(dim, dim, bias=False)
+        self.v = nn.Linear(dim, dim, bias=False)
+        self.gru = nn.GRUCell(dim, dim)
+        self.mlp = nn.Sequential(nn.Linear(dim, hidden), nn.ReLU(), nn.Linear(hidden, dim))
+        self.scale = dim ** -0.5
+
+    def forward(self, x: Tensor, valid: Tensor) -> Tensor:  # (B, L, d), (B, L) -> (B, S, d)
+        B, _, d = x.shape
+        x = self.norm_in(x)
+        k, v = self.k(x), self.v(x)
+        slots = self.slots0.expand(B, -1, -1)
+        w_valid = valid.unsqueeze(-1).float()
+        for _ in range(self.iters):
+            prev = slots
+            q = self.q(self.norm_slots(slots))
+            attn = torch.einsum("bld,bsd->bls", k, q).mul(self.scale).softmax(-1) * w_valid
+            attn = attn / (attn.sum(1, keepdim=True) + 1e-8)  # weighted mean over the inputs
+            updates = torch.einsum("bls,bld->bsd", attn, v)
+            slots = self.gru(updates.reshape(-1, d), prev.reshape(-1, d)).reshape(B, -1, d)
+            slots = slots + self.mlp(self.norm_mlp(slots))
+        return slots
+
+
+class PointerHead(nn.Module):
+    def __init__(self, dim: int):
+        super().__init__()
+        self.q = nn.Linear(dim, dim)
+        self.k = nn.Linear(dim, dim)
+        self.scale = dim ** -0.5
+
+    def forward(self, h: Tensor, b: TokenBatch) -> Tensor:  # (N, L, d) -> (N, L) logits
+        act = h[torch.arange(h.shape[0], device=h.device), b.act_index]  # (N, d)
+        logits = torch.einsum("nd,nld->nl", self.q(act), self.k(h)) * self.scale
+        return logits.masked_fill(~b.choosable, float("-inf"))
+
+
+class TTP(nn.Module):
+    """Prompt encoder (+ slot attention) and situation decoder with a pointer head."""
+
+    def __init__(self, cfg: ModelConfig):
+        super().__init__()
+        self.cfg = cfg
+        d = cfg.d_model
+        self.embed = InstanceEncoder(cfg)
+        enc = nn.TransformerEncoderLayer(d, cfg.num_heads, cfg.ff_dim, cfg.dropout, batch_first=True,
+                                         norm_first=True)
+        self.encoder = nn.TransformerEncoder(enc, cfg.num_layers, enable_nested_tensor=False)
+        self.slots = SlotAttention(d, cfg.num_slots, cfg.slot_iters, cfg.ff_dim) if cfg.use_slots else None
+        dec = nn.TransformerDecoderLayer(d, cfg.num_heads, cfg.ff_dim, cfg.dropout, batch_first=True,
+                                         norm_first=True)
+        self.decoder = nn.TransformerDecoder(dec, cfg.num_layers)
+        self.pointer = PointerHead(d)
+
+    def encode_prompt(self, p: TokenBatch) -> tuple[Tensor, Tensor]:
+        """(B, Lp) prompt tokens -> memory (B, S, d) and its validity (B, S)."""
+        x = self.embed(p)
+        h = self.encoder(x, mask=attention_mask(p.valid, p.timestep, self.cfg.num_heads))
+        if self.slots is None:
+            return h, p.valid
+        m = self.slots(h, p.valid)
+        return m, torch.ones(m.shape[:2], dtype=torch.bool, device=m.device)
+
+    def decode(self, memory: Tensor, memory_valid: Tensor, s: TokenBatch) -> Tensor:
+        """memory (N, S, d) per decision, decisions (N, L) -> logits (N, L)."""
+        x = self.embed(s)
+        h = self.decoder(x, memory, tgt_mask=attention_mask(s.valid, s.timestep, self.cfg.num_heads),
+                         memory_key_padding_mask=~memory_valid)
+        return self.pointer(h, s)
+
+    def forward(self, prompt: TokenBatch, decisions: TokenBatch, pair_index: Tensor,
+                pref_index: Tensor | None = None) -> Tensor:
+        mem, mvalid = self.encode_prompt(prompt)
+        return self.decode(mem[pair_index], mvalid[pair_index], decisions)
+
+
+class GNN(nn.Module):
+    """GNN-IL baseline: per instance 12 attributes (timestep, extents 3, pose 7, is-object)
+    plus a one-hot of the training preference (zeros for one it was not trained on); graph
+    attention over the fully connected instance graph; the same pointer head."""
+
+    def __init__(self, cfg: ModelConfig):
+        super().__init__()
+        self.cfg = cfg
+        h = cfg.gnn_hidden
+        self.inp = nn.Sequential(nn.Linear(12 + cfg.num_preferences, h), nn.ReLU(), nn.Linear(h, h))
+        layer = nn.TransformerEncoderLayer(h, 1, 2 * h, 0.0, batch_first=True, norm_first=True)
+        self.layers = nn.TransformerEncoder(layer, cfg.gnn_layers, enable_nested_tensor=False)
+        self.pointer = PointerHead(h)
+
+    def forward(self, prompt: TokenBatch | None, decisions: TokenBatch, pair_index: Tensor,
+                pref_index: Tensor) -> Tensor:
+        s = decisions
+        N, L = s.marker.shape
+        onehot = torch.zeros(N, self.cfg.num_preferences, device=s.pose.device)
+        pi = pref_index[pair_index]
+        known = pi >= 0
+        onehot[known.nonzero().squeeze(-1), pi[known]] = 1.0
+        attrs = torch.cat([
+            s.timestep.float().unsqueeze(-1) / self.cfg.max_timestep, s.extents, s.pose,
+            (s.marker == 1).float().unsqueeze(-1), onehot.unsqueeze(1).expand(N, L, -1)], -1)
+        x = self.inp(attrs) * s.valid.unsqueeze(-1)
+        h = self.layers(x, src_key_padding_mask=~s.valid)
+        return self.pointer(h, s)
+
+
+def build(cfg: ModelConfig) -> nn.Module:
+    return TTP(cfg) if cfg.kind == "ttp" else GNN(cfg)
+
+
+def set_loss(logits: Tensor, target: Tensor) -> Tensor:
+    """-log of the probability mass on the target set, per row: (N, L), (N, L) bool -> (N,)."""
+    lse_all = torch.logsumexp(logits, -1)
+    lse_t = torch.logsumexp(logits.masked_fill(~target, float("-inf")), -1)
+    return lse_all - lse_t
