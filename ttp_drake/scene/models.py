@@ -19,9 +19,10 @@ def model_texts() -> dict[str, str]:
     """Path relative to models/ -> SDFormat text."""
     from ttp_drake.scene.dishes import dish_sdf
     from ttp_drake.scene.dishwasher import dishwasher_sdf, kitchen_sdf
-    from ttp_drake.scene.panda import panda_sdf
+    from ttp_drake.scene.panda import panda_arm_sdf, panda_hand_sdf
 
-    out = {"panda/panda.sdf": panda_sdf(), "dishwasher/dishwasher.sdf": dishwasher_sdf(),
+    out = {"panda/panda_arm.sdf": panda_arm_sdf(), "panda/panda_hand.sdf": panda_hand_sdf(),
+           "dishwasher/dishwasher.sdf": dishwasher_sdf(),
            "kitchen/kitchen.sdf": kitchen_sdf()}
     for n in CATEGORY_NAMES:
         out[f"dishes/{n}.sdf"] = dish_sdf(n)

@@ -174,6 +174,8 @@ def ring(
     """A (possibly conical) wall as `n` flat boxes around z: inner radius r_bottom at z_bottom
     rising to r_top at z_top. Boxes overlap slightly at their edges so the wall has no gaps."""
     parts = []
+    # Lift the bottom so the outer lower corners of the leaning boxes end on z_bottom.
+    z_bottom += thickness * math.sin(math.atan2(r_top - r_bottom, z_top - z_bottom))
     dr, dz = r_top - r_bottom, z_top - z_bottom
     slant = math.hypot(dr, dz)
     tilt = math.atan2(dr, dz)  # lean outwards from vertical
