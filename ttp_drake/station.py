@@ -213,7 +213,8 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     builder.ExportOutput(plant.get_contact_results_output_port(), "contact_results")
     builder.ExportOutput(plant.get_state_output_port(), "plant.state")
     if meshcat is not None:
-        MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat)
+        vis = MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat)
+        vis.set_name("meshcat_visualizer")
     diagram = builder.Build()
     diagram.set_name("station")
     _DISHES[id(plant)] = dishes
@@ -255,6 +256,20 @@ def station_plant(station: Diagram) -> MultibodyPlant:
 def station_dishes(station: Diagram) -> list[DishInfo]:
     """The dishes the station was built with, in spawn order."""
     return list(_DISHES[id(station_plant(station))])
+
+
+def make_meshcat(port: int | None = None) -> Meshcat:
+    """A Meshcat server bound to localhost only (Drake's default binds every interface)."""
+    from pydrake.geometry import MeshcatParams
+
+    params = MeshcatParams(host="localhost")
+    if port is not None:
+        params.port = port
+    return Meshcat(params)
+
+
+def meshcat_visualizer(station: Diagram) -> MeshcatVisualizer:
+    return station.GetSubsystemByName("meshcat_visualizer")
 
 
 def fix_commands(station: Diagram, context: Context, scenario: Scenario,

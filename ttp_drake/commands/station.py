@@ -1,0 +1,138 @@
+"""`ttp-drake simulate` and `ttp-drake diagram`: run the station, draw its diagram."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def register(sub) -> None:
+    p = sub.add_parser("simulate", help="simulate the station (arm holding its pose, dishes resting)")
+    p.add_argument("--scenario", metavar="YAML", help="scenario file (default: diagrams/default.yaml)")
+    p.add_argument("--scenario-name", metavar="NAME", default="default",
+                   help="which scenario of the file (default: default)")
+    p.add_argument("--prompt", metavar="FILE", help=argparse.SUPPRESS)  # used by the planner later
+    p.add_argument("--meshcat", action="store_true",
+                   help="serve the scene on Meshcat (localhost only) and keep it open at the end")
+    p.add_argument("--record", metavar="OUT.html", help="save a self-contained Meshcat recording")
+    p.add_argument("--duration", type=float, default=2.0, metavar="S", help="simulated seconds")
+    p.add_argument("--images", metavar="DIR", help="also save each camera's RGB and depth at the end")
+    p.add_argument("--json", metavar="OUT", help="write the report as one JSON object")
+    p.set_defaults(run=run_simulate)
+
+    d = sub.add_parser("diagram", help="write the station's system diagram as SVG (graphviz)")
+    d.add_argument("--scenario", metavar="YAML")
+    d.add_argument("--scenario-name", metavar="NAME", default="default")
+    d.add_argument("--out", metavar="FILE.svg", required=True)
+    d.add_argument("--depth", type=int, default=1, help="how many levels of subdiagrams to expand")
+    d.set_defaults(run=run_diagram)
+
+
+def run_simulate(args) -> int:
+    import time
+
+    import numpy as np
+    from pydrake.systems.analysis import Simulator
+
+    from ttp_drake.errors import UserError
+    from ttp_drake.io import write_bytes_atomic, write_json_atomic, write_text_atomic
+    from ttp_drake.scenario import load_scenario
+    from ttp_drake.station import (
+        MakeStation,
+        dish_poses,
+        fix_commands,
+        make_meshcat,
+        meshcat_visualizer,
+        station_dishes,
+    )
+
+    if args.duration <= 0:
+        raise UserError(f"--duration: {args.duration!r}: must be > 0")
+    scenario = load_scenario(args.scenario, args.scenario_name)
+    meshcat = make_meshcat() if (args.meshcat or args.record) else None
+    t0 = time.perf_counter()
+    station = MakeStation(scenario, meshcat)
+    build_s = time.perf_counter() - t0
+    sim = Simulator(station)
+    ctx = sim.get_mutable_context()
+    fix_commands(station, ctx, scenario)
+    if meshcat is not None:
+        meshcat.SetCameraPose([-0.9, 1.4, 1.5], [0.45, 0.1, 0.45])
+        if args.meshcat:
+            print(f"Meshcat: {meshcat.web_url()}")
+        if args.record:
+            meshcat_visualizer(station).StartRecording()
+    start = dish_poses(station, ctx)
+    t0 = time.perf_counter()
+    sim.AdvanceTo(args.duration)
+    sim_s = time.perf_counter() - t0
+    end = dish_poses(station, ctx)
+    report = {
+        "scenario": str(args.scenario or "diagrams/default.yaml") + f"[{args.scenario_name}]",
+        "duration_s": args.duration,
+        "build_s": build_s,
+        "wall_s": sim_s,
+        "realtime_factor": args.duration / sim_s if sim_s > 0 else float("inf"),
+        "dishes": [
+            {"name": d.name, "category": d.category,
+             "p_WO_start": start[d.name].translation().tolist(),
+             "p_WO_end": end[d.name].translation().tolist(),
+             "drift_m": float(np.linalg.norm(end[d.name].translation()
+                                             - start[d.name].translation()))}
+            for d in station_dishes(station)
+        ],
+        "dishwasher_q": station.GetOutputPort("dishwasher.state").Eval(ctx)[:3].tolist(),
+        "panda_q": station.GetOutputPort("panda.position_measured").Eval(ctx).tolist(),
+        "hand_width_m": float(station.GetOutputPort("hand.state").Eval(ctx)[0]),
+    }
+    if args.images:
+        from pathlib import Path
+
+        from ttp_drake.scene.images import depth_png, rgb_png
+
+        for cam in scenario.cameras:
+            rgb = station.GetOutputPort(f"{cam.name}.rgb_image").Eval(ctx)
+            depth = station.GetOutputPort(f"{cam.name}.depth_image").Eval(ctx)
+            write_bytes_atomic(Path(args.images) / f"{cam.name}_rgb.png", rgb_png(rgb))
+            write_bytes_atomic(Path(args.images) / f"{cam.name}_depth.png", depth_png(depth))
+        report["images"] = str(args.images)
+    if args.record:
+        vis = meshcat_visualizer(station)
+        vis.StopRecording()
+        vis.PublishRecording()
+        write_text_atomic(args.record, meshcat.StaticHtml())
+        report["record"] = str(args.record)
+    for d in report["dishes"]:
+        print(f"{d['name']:<20} drift {1000 * d['drift_m']:.2f} mm")
+    print(f"simulated {args.duration:g} s in {sim_s:.2f} s (real-time factor "
+          f"{report['realtime_factor']:.2f}); build {build_s:.2f} s")
+    if args.json:
+        write_json_atomic(args.json, report)
+        print(f"report written to {args.json}")
+    if args.record:
+        print(f"recording written to {args.record}")
+    if args.meshcat:
+        try:
+            input("Meshcat is serving the scene; press Enter to quit. ")
+        except EOFError:
+            pass
+    return 0
+
+
+def run_diagram(args) -> int:
+    import shutil
+    import subprocess
+
+    from ttp_drake.errors import UserError
+    from ttp_drake.io import write_bytes_atomic
+    from ttp_drake.scenario import load_scenario
+    from ttp_drake.station import MakeStation
+
+    dot = shutil.which("dot")
+    if dot is None:
+        raise UserError("graphviz's `dot` is not installed (Debian package graphviz; `make setup`)")
+    station = MakeStation(load_scenario(args.scenario, args.scenario_name))
+    text = station.GetGraphvizString(max_depth=args.depth)
+    svg = subprocess.run([dot, "-Tsvg"], input=text.encode(), capture_output=True, check=True).stdout
+    write_bytes_atomic(args.out, svg)
+    print(f"diagram written to {args.out}")
+    return 0

@@ -1,0 +1,125 @@
+"""Scripted arm motions for tests, the benchmark and demos: IK for a hand pose, joint paths.
+
+The IK runs on a small plant holding only the arm and the hand, built from the same model
+files and welds as the station, so its joint angles drive the station's `panda.position`.
+This is not the project's grasp planner (that is `manipulation/`): it is the simplest honest
+way to move the real simulated arm through given hand poses.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.multibody.inverse_kinematics import InverseKinematics
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.solvers import Solve
+
+from ttp_drake.scene import panda
+from ttp_drake.scene.models import model_path
+from ttp_drake.task import layout
+
+# Hand pointing down, fingers closing along world y.
+R_WG_DOWN_Y = RotationMatrix(np.array([[-1.0, 0, 0], [0, 1.0, 0], [0, 0, -1.0]]))
+# Hand pointing down, fingers closing along world x.
+R_WG_DOWN_X = R_WG_DOWN_Y @ RotationMatrix.MakeZRotation(np.pi / 2)
+
+
+class IkFailed(RuntimeError):
+    pass
+
+
+@dataclass
+class ArmModel:
+    plant: MultibodyPlant
+    context: object
+    arm: object
+    tcp: object
+
+
+def arm_model() -> ArmModel:
+    """A plant with the arm welded at the layout's base and the hand on its flange."""
+    plant = MultibodyPlant(0.0)
+    parser = Parser(plant)
+    (arm,) = parser.AddModels(str(model_path("panda/panda_arm.sdf")))
+    (hand,) = parser.AddModels(str(model_path("panda/panda_hand.sdf")))
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("panda_link0", arm),
+                     RigidTransform(list(layout.ROBOT_BASE_XYZ_M)))
+    plant.WeldFrames(plant.GetFrameByName("panda_link8", arm),
+                     plant.GetFrameByName("panda_hand", hand),
+                     RigidTransform(RotationMatrix.MakeZRotation(panda.HAND_YAW_RAD)))
+    plant.Finalize()
+    return ArmModel(plant, plant.CreateDefaultContext(), arm,
+                    plant.GetFrameByName("panda_hand_tcp", hand))
+
+
+def tcp_pose(model: ArmModel, q) -> RigidTransform:
+    model.plant.SetPositions(model.context, model.arm, np.asarray(q, float))
+    return model.tcp.CalcPoseInWorld(model.context)
+
+
+def solve_ik(model: ArmModel, X_WG: RigidTransform, q_seed, pos_tol_m: float = 1e-3,
+             rot_tol_rad: float = 0.01) -> np.ndarray:
+    """Arm joint angles (7,) putting the hand TCP at X_WG, near q_seed; raises IkFailed."""
+    plant = model.plant
+    ik = InverseKinematics(plant, with_joint_limits=True)
+    q_var = ik.q()
+    arm_idx = [plant.GetJointByName(f"panda_joint{j + 1}", model.arm).position_start()
+               for j in range(7)]
+    ik.AddPositionConstraint(model.tcp, [0, 0, 0], plant.world_frame(),
+                             X_WG.translation() - pos_tol_m, X_WG.translation() + pos_tol_m)
+    ik.AddOrientationConstraint(model.tcp, RotationMatrix(), plant.world_frame(),
+                                X_WG.rotation(), rot_tol_rad)
+    prog = ik.get_mutable_prog()
+    seed = np.zeros(plant.num_positions())
+    seed[arm_idx] = q_seed
+    prog.AddQuadraticErrorCost(np.eye(len(arm_idx)), seed[arm_idx], q_var[arm_idx])
+    fingers = [i for i in range(plant.num_positions()) if i not in arm_idx]
+    for i in fingers:
+        prog.AddBoundingBoxConstraint(0.04, 0.04, q_var[i])
+        seed[i] = 0.04
+    prog.SetInitialGuess(q_var, seed)
+    result = Solve(prog)
+    if not result.is_success():
+        raise IkFailed(f"no IK solution for the hand at {X_WG.translation()}")
+    return np.asarray(result.GetSolution(q_var))[arm_idx]
+
+
+@dataclass
+class Waypoint:
+    """Arm joints q (7,) and hand width reached at time t_s (linear in between)."""
+
+    t_s: float
+    q: np.ndarray
+    width_m: float
+
+
+def interpolate(waypoints: list[Waypoint], t: float) -> tuple[np.ndarray, float]:
+    if t <= waypoints[0].t_s:
+        return waypoints[0].q, waypoints[0].width_m
+    for a, b in zip(waypoints, waypoints[1:]):
+        if t <= b.t_s:
+            s = (t - a.t_s) / (b.t_s - a.t_s)
+            s = 3 * s**2 - 2 * s**3  # smooth start and stop
+            return a.q + s * (b.q - a.q), a.width_m + s * (b.width_m - a.width_m)
+    return waypoints[-1].q, waypoints[-1].width_m
+
+
+def run_waypoints(simulator, station, waypoints: list[Waypoint], dt_s: float = 0.01,
+                  monitor=None) -> None:
+    """Steps the simulator from the first to the last waypoint time, feeding the
+    interpolated arm joints and hand width into panda.position and hand.position."""
+    ctx = simulator.get_mutable_context()
+    q_port, w_port = station.GetInputPort("panda.position"), station.GetInputPort("hand.position")
+    t = waypoints[0].t_s
+    t_end = waypoints[-1].t_s
+    while t < t_end - 1e-9:
+        t = min(t + dt_s, t_end)
+        q, w = interpolate(waypoints, t)
+        q_port.FixValue(ctx, q)
+        w_port.FixValue(ctx, [w])
+        simulator.AdvanceTo(ctx.get_time() + dt_s)
+        if monitor is not None:
+            monitor(ctx)
