@@ -23,6 +23,7 @@ from tqdm import tqdm
 from ttp_drake.errors import UserError
 from ttp_drake.learning.policy import Prompt, prompt_from_steps
 from ttp_drake.learning.tensors import Seq, TokenBatch, collate, decision_seqs, prompt_seq
+from ttp_drake.task import preferences as prefs_mod
 from ttp_drake.task.session import Session
 
 
@@ -173,11 +174,16 @@ def split(samples: dict[str, list[SessionSample]], mode: str, fraction: float, s
     """(train, val): by held-out preferences, or by held-out sessions of every preference."""
     prefs = sorted(samples)
     if mode == "preferences":
+        # The seen-test preferences (the paper's seven) always stay in training.
+        seen = {p.canonical_name for p in prefs_mod.seen_test()}
+        candidates = [p for p in prefs if p not in seen]
         n_val = max(1, round(fraction * len(prefs)))
-        if n_val >= len(prefs):
-            raise UserError(f"val_split preferences needs at least 2 preferences, got {len(prefs)}")
-        order = np.random.default_rng([seed, 31]).permutation(len(prefs))
-        val_names = {prefs[i] for i in order[:n_val]}
+        if n_val >= len(prefs) or len(candidates) < n_val:
+            raise UserError(f"val_split preferences: needs {n_val} preference(s) to hold out besides "
+                            f"the seen-test ones, the data has {len(candidates)} of {len(prefs)}; "
+                            f"use val_split: sessions")
+        order = np.random.default_rng([seed, 31]).permutation(len(candidates))
+        val_names = {candidates[i] for i in order[:n_val]}
         return ({p: samples[p] for p in prefs if p not in val_names},
                 {p: samples[p] for p in prefs if p in val_names})
     train, val = {}, {}

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import torch
 from torch import Tensor, nn
 
@@ -59,7 +60,7 @@ class CategoryOneHot(nn.Module):
 
     def __init__(self, out_dim: int):
         super().__init__()
-        self.register_buffer("known", torch.tensor(_KNOWN_EXTENTS, dtype=torch.float32))
+        self.register_buffer("known", torch.tensor(np.array(_KNOWN_EXTENTS), dtype=torch.float32))
         self.emb = nn.Embedding(len(_KNOWN_EXTENTS) + 1, out_dim)
 
     def forward(self, x: Tensor) -> Tensor:  # (..., 3) -> (..., out_dim)

@@ -70,11 +70,41 @@ def batch_stats(logits: torch.Tensor, b) -> dict[str, torch.Tensor]:
     }
 
 
+def teacher_forced(model: torch.nn.Module, pairs, vocab: dict[str, int], chunk: int = 16) -> dict:
+    """Sums of `batch_stats` over prompt-situation pairs, in inference mode."""
+    was_training = model.training
+    model.eval()
+    tot: dict[str, torch.Tensor] = {k: torch.tensor(0.0) for k in (
+        "loss_sum", "n", "pick_hit", "pick_n", "place_hit", "place_n")}
+    with torch.inference_mode():
+        for i in range(0, len(pairs), chunk):
+            b = make_batch(pairs[i:i + chunk], vocab)
+            s = batch_stats(model(b.prompt, b.decisions, b.pair_index, b.pref_index), b)
+            for k, v in s.items():
+                tot[k] = tot[k] + v
+    model.train(was_training)
+    return tot
+
+
+def summary(r: dict[str, float]) -> dict[str, float]:
+    return {"val_loss": r["loss_sum"] / max(r["n"], 1),
+            "val_category_accuracy": r["pick_hit"] / max(r["pick_n"], 1),
+            "val_place_accuracy": r["place_hit"] / max(r["place_n"], 1)}
+
+
+STOP_FIELDS = ("max_updates", "max_minutes", "patience", "threads")
+
+
 class Trainer:
+    """One training run. On `resume`, the run keeps the config it started with, except the
+    stopping fields (max_updates, max_minutes, patience, threads), which are taken from `cfg`
+    when `config_given` (so a finished run can be extended)."""
+
     def __init__(self, data_dir: str | Path, out_dir: str | Path, cfg: Config, resume: bool = False,
-                 progress: bool = True, command: str | None = None):
+                 progress: bool = True, command: str | None = None, config_given: bool = True):
         self.data_dir, self.out = Path(data_dir), Path(out_dir)
         self.cfg = cfg
+        self.config_given = config_given
         self.resume = resume
         self.progress = progress
         self.command = command or "ttp-drake train " + " ".join(shlex.quote(a) for a in sys.argv[1:])
@@ -92,8 +122,13 @@ class Trainer:
             raise UserError(f"{self.out}: holds a training run already; pass --resume to continue "
                             f"it or choose another --out")
         if state is not None:  # a resumed run keeps the config it started with
+            given = self.cfg.train
             self.cfg = config_mod.from_dict(state["config"], str(self.out / ck.STATE_FILE))
+            if self.config_given:
+                self.cfg.train = dataclasses.replace(
+                    self.cfg.train, **{k: getattr(given, k) for k in STOP_FIELDS})
             t = self.cfg.train
+            torch.set_num_threads(t.threads)
         samples = load_samples(self.data_dir, t.pick_target == "category",
                                self.progress and self.rank == 0)
         unseen = {p.canonical_name for p in prefs_mod.unseen_test()}
@@ -144,21 +179,7 @@ class Trainer:
         return dict(zip(keys, v.tolist()))
 
     def validate(self) -> dict[str, float]:
-        self.model.eval()
-        tot: dict[str, torch.Tensor] = {}
-        with torch.inference_mode():
-            mine = self._my_pairs(self.val_pairs)
-            for i in range(0, len(mine), 16):
-                b = make_batch(mine[i:i + 16], self.vocab)
-                s = batch_stats(self.model(b.prompt, b.decisions, b.pair_index, b.pref_index), b)
-                for k, v in s.items():
-                    tot[k] = tot.get(k, 0) + v
-        self.model.train()
-        r = self._reduce(tot) if tot else self._reduce({k: torch.tensor(0.0) for k in (
-            "loss_sum", "n", "pick_hit", "pick_n", "place_hit", "place_n")})
-        return {"val_loss": r["loss_sum"] / max(r["n"], 1),
-                "val_category_accuracy": r["pick_hit"] / max(r["pick_n"], 1),
-                "val_place_accuracy": r["place_hit"] / max(r["place_n"], 1)}
+        return summary(self._reduce(teacher_forced(self.model, self._my_pairs(self.val_pairs), self.vocab)))
 
     def train_step(self) -> dict[str, float]:
         pairs = self._my_pairs(self.stream.batch(self.update))
@@ -324,7 +345,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def run(args) -> int:
     cfg = load_config(args.config)
-    res = Trainer(args.data, args.out, cfg, resume=args.resume, progress=not args.no_progress).run()
+    res = Trainer(args.data, args.out, cfg, resume=args.resume, progress=not args.no_progress,
+                  config_given=args.config is not None).run()
     if int(os.environ.get("RANK", "0")) == 0:
         bv = res["best_val"]
         print(f"trained {res['updates']} updates in {res['elapsed_s']:.0f} s ({res['stop_reason']}); "

@@ -1,0 +1,346 @@
+"""Closed-loop evaluation: `ttp-drake evaluate --checkpoint CKPT --setting S ...`.
+
+For every preference and episode: the expert demonstrates the preference in one scene (the
+prompt; a full-visibility scene holding every category, so the demonstration shows the
+whole preference), and every policy loads a different scene (the situation) with its own
+actions changing the state. Metrics (facts section 3, `ttp_drake.task.metrics`) compare
+each policy's episode with the expert's on the same situation (same dishes, same order of
+appearance in `dynamic`); category accuracy is teacher-forced along the expert's states.
+An invalid action (a toggle the rules forbid) ends the episode as a failure, counted in
+`invalid_rate`, never repaired; so does running out of steps.
+
+Settings: `seen` (the training preferences, new scenes), `unseen_preferences` (held-out
+preferences, never trained on), `more_objects` (held-out preferences, 15-20 dishes: more
+than training ever had), `dynamic` (held-out preferences, partial visibility: dishes appear
+one per step). `--preferences FILE` evaluates any preferences instead.
+"""
+
+from __future__ import annotations
+
+import shlex
+import sys
+import zlib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from ttp_drake.errors import UserError
+from ttp_drake.io import write_json_atomic
+from ttp_drake.learning import checkpoint as ck
+from ttp_drake.learning.config import ModelConfig
+from ttp_drake.learning.policy import (
+    Decision,
+    ExpertPolicy,
+    History,
+    Prompt,
+    RandomFeasiblePolicy,
+    place_choices,
+    prompt_from_steps,
+)
+from ttp_drake.learning.tensors import collate, pick_seq, place_seq, prompt_seq
+from ttp_drake.task import metrics as M
+from ttp_drake.task import preferences as prefs_mod
+from ttp_drake.task.categories import CATEGORY_NAMES
+from ttp_drake.task.episode import Episode
+from ttp_drake.task.preferences import Preference
+from ttp_drake.task.scenes import DISHES_RANGE, random_scene
+from ttp_drake.task.session import Session, record_expert
+from ttp_drake.task.state import Action, InfeasibleAction, State
+from ttp_drake.task.tokens import Tokens, observe, pick_tokens
+
+PROMPT_DISHES = 14
+
+
+class LearnedPolicy:
+    """A trained TTP (or GNN-IL) model as a policy: greedy pointer choices, batched, under
+    `torch.inference_mode`; the prompt is encoded once and cached."""
+
+    def __init__(self, model: torch.nn.Module, cfg: ModelConfig, name: str = "ttp",
+                 vocabulary: Sequence[str] = ()):
+        self.model, self.cfg, self.name = model.eval(), cfg, name
+        self.vocab = {p: i for i, p in enumerate(vocabulary)}
+        self._cache: dict[int, tuple[Prompt, torch.Tensor, torch.Tensor]] = {}
+
+    @classmethod
+    def load(cls, ckpt: str | Path, name: str | None = None) -> LearnedPolicy:
+        model, cfg, card = ck.load_model(ckpt)
+        vocab = card.get("data", {}).get("preference_vocabulary", [])
+        return cls(model, cfg, name or ("ttp" if cfg.kind == "ttp" else "gnn_il"), vocab)
+
+    def _memory(self, prompts: Sequence[Prompt]):
+        missing = [p for p in prompts if id(p) not in self._cache or self._cache[id(p)][0] is not p]
+        if missing:
+            if len(self._cache) > 4096:
+                self._cache.clear()
+            mem, valid = self.model.encode_prompt(collate([prompt_seq(p) for p in missing]))
+            for i, p in enumerate(missing):
+                self._cache[id(p)] = (p, mem[i], valid[i])
+        return (torch.stack([self._cache[id(p)][1] for p in prompts]),
+                torch.stack([self._cache[id(p)][2] for p in prompts]))
+
+    def _logits(self, prompts: Sequence[Prompt], seqs) -> torch.Tensor:
+        b = collate(seqs)
+        idx = torch.arange(len(seqs))
+        if self.cfg.kind == "ttp":
+            mem, valid = self._memory(prompts)
+            return self.model.decode(mem, valid, b)
+        pref = torch.tensor([self.vocab.get(p.preference.canonical_name, -1) if p.preference else -1
+                             for p in prompts], dtype=torch.long)
+        return self.model(None, b, idx, pref)
+
+    def pick_probs(self, prompts: Sequence[Prompt], picks: Sequence[Tokens]) -> list[np.ndarray]:
+        with torch.inference_mode():
+            probs = self._logits(prompts, [pick_seq(t) for t in picks]).softmax(-1).numpy()
+        return [probs[i, : len(t)] for i, t in enumerate(picks)]
+
+    def act(self, prompts: Sequence[Prompt], histories: Sequence[History]) -> list[Decision]:
+        picks = [pick_tokens(observe(h.state), h.timestep) for h in histories]
+        pprobs = self.pick_probs(prompts, picks)
+        out: list[Decision | None] = [None] * len(histories)
+        place_jobs = []
+        for i, (h, t, pr) in enumerate(zip(histories, picks, pprobs)):
+            k = int(pr.argmax())
+            ref = t.refs[k]
+            if isinstance(ref, str):
+                out[i] = Decision(Action("toggle", ref), t, k, pr)
+            else:
+                qt, acts = place_choices(h.state, int(ref), h.timestep)
+                place_jobs.append((i, k, qt, acts))
+        if place_jobs:
+            with torch.inference_mode():
+                lg = self._logits([prompts[j[0]] for j in place_jobs], [place_seq(j[2]) for j in place_jobs])
+                qprobs = lg.softmax(-1).numpy()
+            for row, (i, k, qt, acts) in enumerate(place_jobs):
+                q = qprobs[row, : len(qt)]
+                c = int(q.argmax())
+                out[i] = Decision(acts[c], picks[i], k, pprobs[i], qt, c, q)
+        return out  # type: ignore[return-value]
+
+
+@dataclass
+class EpisodeResult:
+    trace: M.Trace
+    actions: list[Action] = field(default_factory=list)
+    invalid: bool = False
+
+
+def rollout_batch(policy, prompts: Sequence[Prompt], initials: Sequence[State], setting: str,
+                  appear_seeds: Sequence[int]) -> list[EpisodeResult]:
+    """Roll a policy out closed loop in many episodes at once; one `act` call per step."""
+    eps = [Episode.start(s, setting, np.random.default_rng(seed)) for s, seed in zip(initials, appear_seeds)]
+    res = [EpisodeResult(M.Trace()) for _ in eps]
+    active = list(range(len(eps)))
+    while active:
+        still = []
+        for i in active:
+            if eps[i].done:
+                continue
+            if eps[i].out_of_steps:
+                res[i].trace.failure = f"out of steps ({eps[i].max_steps})"
+                continue
+            still.append(i)
+        active = still
+        if not active:
+            break
+        decisions = policy.act([prompts[i] for i in active],
+                               [History(eps[i].state, eps[i].steps, res[i].actions) for i in active])
+        for i, d in zip(active, decisions):
+            ep, r = eps[i], res[i]
+            symbol = M.action_symbol(ep.state, d.action)
+            try:
+                ep.step(d.action)
+            except InfeasibleAction as e:
+                r.trace.failure = f"invalid action at step {ep.steps}: {d.action}: {e}"
+                r.invalid = True
+                continue
+            r.trace.symbols.append(symbol)
+            r.actions.append(d.action)
+        active = [i for i in active if res[i].trace.failure is None]
+    for e, r in zip(eps, res):
+        r.trace.final_state = e.state
+    return res
+
+
+def pick_symbol(t: Tokens, index: int, state: State) -> str:
+    ref = t.refs[index]
+    if isinstance(ref, str):
+        return "door" if ref == "door" else f"{ref}_rack"
+    return state.dish(int(ref)).category
+
+
+def teacher_forced_accuracy(policy, prompts: Sequence[Prompt], sessions: Sequence[Session]) -> list[float]:
+    """Per episode: the fraction of the expert's states where the policy's pick has the
+    category (or the dishwasher part) the expert picked."""
+    hs, owners, targets = [], [], []
+    for e, s in enumerate(sessions):
+        for t, st in enumerate(s.steps):
+            hs.append(History(st.state, t))
+            owners.append(e)
+            targets.append(M.action_symbol(st.state, st.action))
+    preds: list[str] = []
+    for i in range(0, len(hs), 512):
+        chunk = hs[i:i + 512]
+        pr = [prompts[owners[j]] for j in range(i, i + len(chunk))]
+        if hasattr(policy, "pick_probs"):
+            picks = [pick_tokens(observe(h.state), h.timestep) for h in chunk]
+            probs = policy.pick_probs(pr, picks)
+            preds += [pick_symbol(t, int(p.argmax()), h.state) for t, p, h in zip(picks, probs, chunk)]
+        else:
+            preds += [pick_symbol(d.pick, d.pick_index, h.state) for d, h in zip(policy.act(pr, chunk), chunk)]
+    out = []
+    for e in range(len(sessions)):
+        idx = [j for j, o in enumerate(owners) if o == e]
+        out.append(M.category_accuracy([preds[j] for j in idx], [targets[j] for j in idx]))
+    return out
+
+
+def prompt_scene(rng: np.random.Generator, n: int = PROMPT_DISHES) -> State:
+    """A full-visibility prompt scene holding every category (so the demonstration shows the
+    whole preference)."""
+    for _ in range(200):
+        s = random_scene(rng, n)
+        if {d.category for d in s.dishes} >= set(CATEGORY_NAMES):
+            return s
+    raise RuntimeError("could not draw a prompt scene holding every category")
+
+
+@dataclass
+class Case:
+    preference: Preference
+    episode: int
+    prompt: Prompt
+    situation: State
+    expert: Session
+    appear_seed: int
+
+
+def make_cases(prefs: Sequence[Preference], episodes: int, setting: str, seed: int) -> list[Case]:
+    scene_kind = {"seen": "full", "unseen_preferences": "full", "more_objects": "more_objects",
+                  "dynamic": "dynamic"}[setting]
+    env = "dynamic" if setting == "dynamic" else "full"
+    lo, hi = DISHES_RANGE[scene_kind]
+    cases = []
+    for p in prefs:
+        for e in range(episodes):
+            rng = np.random.default_rng([seed, zlib.crc32(p.canonical_name.encode()), e, 991])
+            demo = record_expert(prompt_scene(rng), p, "full", rng)
+            prompt = prompt_from_steps([s.state for s in demo.steps], demo.actions, p)
+            situation = random_scene(rng, int(rng.integers(lo, hi + 1)))
+            appear_seed = int(rng.integers(2**31))
+            expert = record_expert(situation, p, env, np.random.default_rng(appear_seed))
+            cases.append(Case(p, e, prompt, situation, expert, appear_seed))
+    return cases
+
+
+def evaluate_policy(policy, cases: Sequence[Case], setting: str) -> dict:
+    env = "dynamic" if setting == "dynamic" else "full"
+    prompts = [c.prompt for c in cases]
+    results = rollout_batch(policy, prompts, [c.situation for c in cases], env, [c.appear_seed for c in cases])
+    accs = teacher_forced_accuracy(policy, prompts, [c.expert for c in cases])
+    rows = []
+    for c, r, a in zip(cases, results, accs):
+        et = M.Trace([M.action_symbol(s.state, s.action) for s in c.expert.steps], c.expert.final_state)
+        m = M.episode_metrics(c.preference, et, r.trace)
+        rows.append({"preference": c.preference.canonical_name, "episode": c.episode, **m,
+                     "category_accuracy": a, "invalid": r.invalid,
+                     "failure": r.trace.failure, "policy_actions": r.trace.num_actions,
+                     "expert_actions": et.num_actions})
+    return summarize(rows)
+
+
+def summarize(rows: list[dict]) -> dict:
+    def mean(rs, k):
+        return float(np.mean([r[k] for r in rs])) if rs else float("nan")
+
+    out = {k: mean(rows, k) for k in M.METRIC_KEYS}
+    out["invalid_rate"] = mean([{"v": float(r["invalid"])} for r in rows], "v")
+    out["failure_rate"] = mean([{"v": float(r["failure"] is not None)} for r in rows], "v")
+    out["episodes"] = len(rows)
+    per = {}
+    for r in rows:
+        per.setdefault(r["preference"], []).append(r)
+    out["per_preference"] = [
+        {"preference": p, **{k: mean(rs, k) for k in M.METRIC_KEYS},
+         "invalid": sum(r["invalid"] for r in rs), "failures": sum(r["failure"] is not None for r in rs),
+         "episodes": len(rs)}
+        for p, rs in per.items()]
+    out["episodes_detail"] = rows
+    return out
+
+
+def setting_preferences(setting: str, n: int, card: dict, file: str | None) -> list[Preference]:
+    if file:
+        return list(prefs_mod.load(file))
+    if n < 1:
+        raise UserError(f"--num-preferences: {n}: must be at least 1")
+    if setting == "seen":
+        trained = set(card.get("data", {}).get("train_preferences", []))
+        if not trained:
+            return list(prefs_mod.seen_test())[:n]
+        return [p for p in prefs_mod.training_pool() if p.canonical_name in trained][:n]
+    return list(prefs_mod.unseen_test())[:n]
+
+
+def evaluate(checkpoint: str | Path, setting: str, preferences_file: str | None = None,
+             num_preferences: int = 20, episodes: int = 5, seed: int = 0, baselines: bool = False,
+             gnn_checkpoint: str | Path | None = None, progress: bool = True) -> dict:
+    if episodes < 1:
+        raise UserError(f"--episodes: {episodes}: must be at least 1")
+    policy = LearnedPolicy.load(checkpoint)
+    card = ck.read_card(Path(checkpoint))
+    prefs = setting_preferences(setting, num_preferences, card, preferences_file)
+    trained = set(card.get("data", {}).get("train_preferences", []))
+    cases = make_cases(prefs, episodes, setting, seed)
+    policies = [policy]
+    if baselines:
+        policies += [ExpertPolicy(), RandomFeasiblePolicy(seed)]
+        if gnn_checkpoint and Path(gnn_checkpoint).is_dir():
+            policies.append(LearnedPolicy.load(gnn_checkpoint, "gnn_il"))
+    reports = {}
+    for pol in tqdm(policies, desc=f"evaluating {setting}", disable=not progress, leave=False):
+        reports[pol.name] = evaluate_policy(pol, cases, setting)
+    main = reports[policy.name]
+    report = {
+        "setting": setting, "checkpoint": str(checkpoint), "seed": seed,
+        "num_preferences": len(prefs), "episodes_per_preference": episodes,
+        "preferences_trained_on": sum(p.canonical_name in trained for p in prefs),
+        **{k: main[k] for k in M.METRIC_KEYS}, "invalid_rate": main["invalid_rate"],
+        "failure_rate": main["failure_rate"], "episodes": main["episodes"],
+        "per_preference": main["per_preference"],
+        "policies": {n: {k: v for k, v in r.items() if k not in ("per_preference", "episodes_detail")}
+                     for n, r in reports.items()},
+        "baselines": {n: {k: v for k, v in r.items() if k != "episodes_detail"}
+                      for n, r in reports.items() if n != policy.name},
+        "episodes_detail": main["episodes_detail"],
+    }
+    return report
+
+
+def run(args) -> int:
+    torch.set_num_threads(args.threads)
+    rep = evaluate(args.checkpoint, args.setting, args.preferences, args.num_preferences, args.episodes,
+                   args.seed, args.baselines, args.gnn_checkpoint, not args.no_progress)
+    rep["command"] = "ttp-drake evaluate " + " ".join(shlex.quote(a) for a in sys.argv[2:]) \
+        if len(sys.argv) > 1 and sys.argv[1] == "evaluate" else "ttp-drake evaluate"
+    keys = list(M.METRIC_KEYS) + ["invalid_rate", "failure_rate"]
+    print(f"setting {rep['setting']}: {rep['num_preferences']} preferences x "
+          f"{rep['episodes_per_preference']} episodes ({rep['preferences_trained_on']} of the "
+          f"preferences were trained on)")
+    print(f"{'policy':<10}" + "".join(f"{k:>24}" for k in keys))
+    for name, r in rep["policies"].items():
+        print(f"{name:<10}" + "".join(f"{r[k]:>24.4f}" for k in keys))
+    if args.json:
+        write_json_atomic(args.json, rep)
+        print(f"report written to {args.json}")
+    if args.update_card:
+        card = ck.read_card(Path(args.checkpoint))
+        card.setdefault("evaluations", {})[args.setting] = {
+            "command": rep["command"], "policies": rep["policies"],
+            "num_preferences": rep["num_preferences"], "episodes_per_preference": rep["episodes_per_preference"]}
+        ck.write_card(Path(args.checkpoint), card)
+        print(f"card updated: {Path(args.checkpoint) / ck.CARD_MD}")
+    return 0
