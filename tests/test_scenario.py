@@ -1,0 +1,83 @@
+"""Scenario files: the default loads; every mistake names the file, the key and the value."""
+
+import textwrap
+
+import pytest
+
+from ttp_drake.errors import UserError
+from ttp_drake.scenario import DEFAULT_SCENARIO_FILE, load_scenario, load_scenario_string
+from ttp_drake.task import layout
+
+
+def test_default_scenario():
+    s = load_scenario()
+    assert len(s.dishes) == 6
+    assert [c.name for c in s.cameras] == ["camera0", "camera1", "camera2"]
+    assert s.hardware is False
+    assert s.plant.time_step > 0
+    for d in s.dishes:
+        p = d.X_WO.GetDeterministicValue().translation()
+        c = layout.COUNTER
+        assert c.x_min < p[0] < c.x_max and c.y_min < p[1] < c.y_max
+        assert p[0] ** 2 + p[1] ** 2 < 0.8**2, "within the Panda's reach"
+
+
+def _write(tmp_path, body: str):
+    path = tmp_path / "s.yaml"
+    path.write_text(textwrap.dedent(body))
+    return path
+
+
+@pytest.mark.parametrize(
+    "body, key, value",
+    [
+        ("default:\n  dishes:\n  - categry: cup\n", "categry", None),
+        ("default:\n  dishes:\n  - category: mug\n", "dishes[0].category", "mug"),
+        ("default:\n  dishwasher: {door_rad: 2.5}\n", "dishwasher.door_rad", "2.5"),
+        ("default:\n  dishwasher: {top_rack_m: 0.2}\n", "dishwasher.top_rack_m", "0.2"),
+        ("default:\n  panda: {q0: [0, 0, 0, 0, 0, 0, 0]}\n", "panda.q0[3]", "0"),
+        ("default:\n  panda: {hand_width0_m: 0.2}\n", "panda.hand_width0_m", "0.2"),
+        ("default:\n  random_dishes: {count: 99}\n", "random_dishes.count", "99"),
+        ("default:\n  plant: {time_step: 0.0}\n", "plant.time_step", "0.0"),
+        ("default:\n  hardware: true\n", "hardware", "True"),
+    ],
+)
+def test_errors_name_file_key_and_value(tmp_path, body, key, value):
+    path = _write(tmp_path, body)
+    with pytest.raises(UserError) as e:
+        load_scenario(path)
+    msg = str(e.value)
+    assert str(path) in msg and key in msg
+    if value is not None:
+        assert value in msg
+
+
+def test_unknown_scenario_name_lists_the_known_ones(tmp_path):
+    path = _write(tmp_path, "default: {}\nother: {}\n")
+    with pytest.raises(UserError, match=r"'nope'.*default, other"):
+        load_scenario(path, "nope")
+    assert load_scenario(path, "other").dishes == []
+
+
+def test_missing_file():
+    with pytest.raises(UserError, match="no such scenario file"):
+        load_scenario("/nonexistent/s.yaml")
+
+
+def test_scenario_from_string_with_pose_and_random_dishes():
+    s = load_scenario_string(textwrap.dedent("""\
+        default:
+          dishes:
+          - category: tray
+            X_WO: {translation: [0.3, 0.5, 0.483], rotation: !Rpy {deg: [0, 0, 90]}}
+          random_dishes: {count: 3, seed: 7}
+          dishwasher: {door_rad: 1.5707963, top_rack_m: 0.45}
+        """))
+    X = s.dishes[0].X_WO.GetDeterministicValue()
+    assert X.translation()[2] == pytest.approx(0.483)
+    assert s.random_dishes.count == 3 and s.dishwasher.top_rack_m == 0.45
+
+
+def test_default_file_is_where_the_docs_say():
+    assert DEFAULT_SCENARIO_FILE.name == "default.yaml"
+    assert DEFAULT_SCENARIO_FILE.parent.name == "diagrams"
