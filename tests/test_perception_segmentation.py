@@ -1,0 +1,66 @@
+import numpy as np
+
+from ttp_drake.perception import segmentation as seg
+from ttp_drake.perception.classify import colour_labels
+from ttp_drake.perception.fusion import WORK_AREA_NAMES, work_areas
+from ttp_drake.perception.synthetic import SynthDish, plane_points, scene_cloud
+from ttp_drake.task.categories import CATEGORY_NAMES, palette
+
+
+def test_support_plane_found_near_its_known_height_and_removed():
+    rng = np.random.default_rng(0)
+    floor = plane_points((0, 0.6), (0, 0.6), 0.453, 0.005) + rng.normal(0, 0.0005, (14400, 3)) * [0, 0, 1]
+    dish = plane_points((0.2, 0.4), (0.2, 0.4), 0.47, 0.005)  # a flat plate base above it
+    keep, normal, z = seg.fit_support_plane(np.vstack([floor, dish]), known_z_m=0.45)
+    assert normal is not None and normal[2] > 0.999 and abs(z - 0.453) < 1e-3
+    assert keep[len(floor):].all() and keep[:len(floor)].mean() < 0.01
+
+
+def test_no_plane_near_the_known_height_falls_back_to_it():
+    pts = plane_points((0, 0.3), (0, 0.3), 0.60, 0.005)
+    keep, normal, z = seg.fit_support_plane(pts, known_z_m=0.45)
+    assert normal is None and z == 0.45 and keep.all()
+
+
+def test_dbscan_separates_blobs():
+    a = plane_points((0, 0.05), (0, 0.05), 0.5, 0.004)
+    labels = seg.dbscan(np.vstack([a, a + [0.2, 0, 0]]), 0.012, 5)
+    assert len(set(labels[: len(a)])) == 1 and len(set(labels[len(a):])) == 1 and labels[0] != labels[-1]
+
+
+def test_split_oversized_cuts_touching_same_colour_dishes():
+    ring = lambda cx: np.stack([cx + 0.05 * np.cos(t), 0.05 * np.sin(t)], 1)  # noqa: E731
+    t = np.linspace(0, 2 * np.pi, 200, endpoint=False)
+    xy = np.vstack([ring(0.0), ring(0.1), ring(0.2)])  # three glasses in a row, touching
+    parts = seg.split_oversized(xy, CATEGORY_NAMES.index("glass"), in_rack=False, slack=1.25)
+    centres = sorted(round(float(xy[p, 0].mean()), 2) for p in parts)
+    assert len(parts) == 3 and centres == [0.0, 0.1, 0.2]
+    assert len(seg.split_oversized(ring(0.0), CATEGORY_NAMES.index("glass"), False, 1.25)) == 1
+
+
+def test_merge_nested_joins_a_floor_to_its_wall():
+    t = np.linspace(0, 2 * np.pi, 100, endpoint=False)
+    wall = np.stack([0.08 * np.cos(t), 0.08 * np.sin(t)], 1)
+    floor = plane_points((-0.04, 0.04), (-0.04, 0.04), 0, 0.005)[:, :2]
+    other = wall + [0.3, 0]
+    groups = seg.merge_nested([floor, wall, other])
+    assert sorted(sorted(g) for g in groups) == [[0, 1], [2]]
+
+
+def test_small_and_large_clusters_are_rejected_with_a_reason():
+    xyz = np.vstack([plane_points((0.0, 0.02), (0.5, 0.52), 0.48, 0.005),  # 16 points
+                     plane_points((-0.4, 0.6), (0.4, 0.5), 0.50, 0.004)])  # a 1 m red sheet
+    rgb = np.tile(palette()["cup"], (len(xyz), 1))
+    area = np.zeros(len(xyz), np.int8)
+    out = seg.segment(xyz, rgb, area, work_areas(), WORK_AREA_NAMES, colour_labels)
+    reasons = sorted(r.reason.split(" (")[0] for r in out.rejected)
+    assert out.clusters == [] and reasons == ["too few points", "too large"]
+
+
+def test_segment_finds_every_dish_of_a_scene():
+    dishes = [SynthDish("big_bowl", (0.0, 0.6, 0.50)), SynthDish("small_bowl", (0.0 + 0.095 + 0.082, 0.6, 0.484)),
+              SynthDish("glass", (0.6, -0.1, 0.469 + 0.10), ), SynthDish("glass", (0.6, 0.0, 0.569))]
+    cloud = scene_cloud(dishes, spacing_m=0.005)
+    out = seg.segment(cloud.xyz, cloud.rgb, cloud.area, work_areas(), WORK_AREA_NAMES, colour_labels)
+    assert sorted(CATEGORY_NAMES[c.label] for c in out.clusters) == ["big_bowl", "glass", "glass", "small_bowl"]
+    assert {p.area: p.normal is not None for p in out.planes} == dict.fromkeys(WORK_AREA_NAMES, True)

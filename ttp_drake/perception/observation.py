@@ -1,0 +1,123 @@
+"""Detections + the dishwasher's state -> the task domain's `Observation` -> instance tokens.
+
+The tokens come from `ttp_drake.task.tokens`, the very function the planner was trained on.
+What perception adds:
+- positions go through the real-to-sim map of their work area (the identity in simulation);
+- a dish seen in a rack is put on the nearest placement candidate of its category (the
+  appendix: "for visible already placed objects, the place pose is approximated as a fixed
+  location"), so its token is the one the planner saw in training;
+- what the task domain's `observe` hides is dropped here too: dishes in a pushed-in rack and
+  in the sink; detections of unknown category are left out of the tokens (and reported);
+- a task-domain `State` is rebuilt from the observation, so the placement candidates left
+  free (`tokens.place_options`) follow the same rules as in training.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ttp_drake.perception.classify import UNKNOWN_CATEGORY
+from ttp_drake.perception.objects import Detection
+from ttp_drake.perception.real2sim import Real2SimMaps, identity_maps
+from ttp_drake.task import layout
+from ttp_drake.task.layout import RACKS
+from ttp_drake.task.state import Dish, State
+from ttp_drake.task.tokens import Observation, ObservedDish, Tokens, pick_tokens, place_options, place_tokens
+
+
+@dataclass(frozen=True)
+class DishwasherState:
+    door_open: bool
+    rack_out: dict
+
+
+def dishwasher_state(q: np.ndarray) -> DishwasherState:
+    """Joint positions (door hinge rad, top rack slide m, bottom rack slide m) -> flags: open
+    or out past half of its travel."""
+    q = np.asarray(q, dtype=float).reshape(-1)
+    if q.size != 3:
+        raise ValueError(f"dishwasher state needs 3 joint positions (door, top, bottom), got {q.size}")
+    return DishwasherState(
+        door_open=bool(q[0] > 0.5 * layout.DISHWASHER.door_open_rad),
+        rack_out={"top": bool(q[1] > 0.5 * layout.rack("top").travel_m),
+                  "bottom": bool(q[2] > 0.5 * layout.rack("bottom").travel_m)},
+    )
+
+
+def nearest_candidate(rack_name: str, category_name: str, p_W: np.ndarray) -> layout.Candidate:
+    """The candidate of a category in a pulled-out rack nearest a world position (horizontal)."""
+    best, best_d = None, np.inf
+    for c in layout.candidates(rack_name, category_name):
+        pose = layout.dish_in_rack_pose_W(c, True)
+        d = float(np.hypot(*(pose[:2] - np.asarray(p_W)[:2])))
+        if d < best_d:
+            best, best_d = c, d
+    return best
+
+
+@dataclass
+class Perceived:
+    """An observation with its bookkeeping: for each observed dish the detection it came from."""
+
+    observation: Observation
+    detections: list[Detection]  # aligned with observation.dishes
+    candidates: dict[int, int] = field(default_factory=dict)  # ref -> candidate index (rack dishes)
+    left_out: list[tuple[Detection, str]] = field(default_factory=list)
+
+
+def observation_from_detections(detections: list[Detection], dishwasher: DishwasherState,
+                                maps: Real2SimMaps | None = None) -> Perceived:
+    """What the planner may see of the detections (refs are indices into `detections`)."""
+    maps = maps or identity_maps()
+    dishes, used, cands, left = [], [], {}, []
+    for i, d in enumerate(detections):
+        if d.category == UNKNOWN_CATEGORY:
+            left.append((d, f"unknown category: {d.reason}"))
+            continue
+        if d.area == "sink":
+            left.append((d, "in the sink"))
+            continue
+        pose = maps.pose_to_sim(d.pose_W, d.area)
+        if d.area in RACKS:
+            if not dishwasher.rack_out[d.area]:
+                left.append((d, f"in the {d.area} rack, which is pushed in"))
+                continue
+            c = nearest_candidate(d.area, d.category, pose)
+            pose = layout.dish_in_rack_pose_W(c, True)
+            cands[i] = c.index
+        dishes.append(ObservedDish(i, d.category, pose, d.area == "counter"))
+        used.append(d)
+    obs = Observation(dishes, dishwasher.door_open, dict(dishwasher.rack_out))
+    return Perceived(obs, used, cands, left)
+
+
+def state_from_observation(p: Perceived) -> State:
+    """A task-domain state with the observed dishes (ids = refs), for the placement rules."""
+    dishes = []
+    for od in p.observation.dishes:
+        if od.on_counter:
+            dishes.append(Dish(od.ref, od.category, "counter", tuple(float(v) for v in od.pose_W)))
+        else:
+            rack = "top" if od.ref in p.candidates and _rack_of(p, od.ref) == "top" else "bottom"
+            dishes.append(Dish(od.ref, od.category, rack, candidate=p.candidates[od.ref]))
+    return State(dishes, p.observation.door_open, dict(p.observation.rack_out))
+
+
+def _rack_of(p: Perceived, ref: int) -> str:
+    for od, d in zip(p.observation.dishes, p.detections):
+        if od.ref == ref:
+            return d.area
+    raise KeyError(ref)
+
+
+def perceived_pick_tokens(p: Perceived, timestep: int) -> Tokens:
+    return pick_tokens(p.observation, timestep)
+
+
+def perceived_place_tokens(p: Perceived, ref: int, timestep: int) -> tuple[Tokens, list]:
+    """Place tokens for the dish with reference `ref` and the action each token stands for."""
+    state = state_from_observation(p)
+    opts = place_options(state, ref)
+    return place_tokens(state.dish(ref).category, opts, timestep), [a for a, _ in opts]
