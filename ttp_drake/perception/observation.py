@@ -100,8 +100,7 @@ def state_from_observation(p: Perceived) -> State:
         if od.on_counter:
             dishes.append(Dish(od.ref, od.category, "counter", tuple(float(v) for v in od.pose_W)))
         else:
-            rack = "top" if od.ref in p.candidates and _rack_of(p, od.ref) == "top" else "bottom"
-            dishes.append(Dish(od.ref, od.category, rack, candidate=p.candidates[od.ref]))
+            dishes.append(Dish(od.ref, od.category, _rack_of(p, od.ref), candidate=p.candidates[od.ref]))
     return State(dishes, p.observation.door_open, dict(p.observation.rack_out))
 
 

@@ -1,0 +1,87 @@
+import math
+
+import numpy as np
+import pytest
+
+from ttp_drake.perception import observation as obs_mod
+from ttp_drake.perception.classify import UNKNOWN_CATEGORY
+from ttp_drake.perception.objects import Detection
+from ttp_drake.perception.real2sim import Real2SimMaps, WorkAreaMap
+from ttp_drake.task import layout
+from ttp_drake.task.state import Action, Dish, State
+from ttp_drake.task.tokens import MARKER_OBJECT, MARKER_PLACE, observe, pick_tokens, place_options
+
+
+def det(category, pose, area):
+    return Detection(category, np.asarray(pose, float), area, 100, np.zeros(3), np.zeros(3), np.zeros(3))
+
+
+def scene_state():
+    s = State([Dish(0, "cup", "counter", (0.1, 0.6, 0.505, 1, 0, 0, 0)),
+               Dish(1, "big_plate", "counter", (-0.2, 0.8, 0.463, 1, 0, 0, 0)),
+               Dish(2, "glass", "top", candidate=3), Dish(3, "tray", "bottom", candidate=1)],
+              door_open=True, rack_out={"top": True, "bottom": True})
+    return s
+
+
+def detections_of(state, jitter=0.004):
+    """What a perfect-category, slightly-off-position perception would report."""
+    out = []
+    for d in state.dishes:
+        p = state.dish_pose_W(d).copy()
+        p[:2] += jitter
+        out.append(det(d.category, p, d.location))
+    return out
+
+
+def test_dishwasher_flags_from_joint_positions():
+    open_ = obs_mod.dishwasher_state([layout.DISHWASHER.door_open_rad, 0.45, 0.0])
+    assert open_.door_open and open_.rack_out == {"top": True, "bottom": False}
+    assert not obs_mod.dishwasher_state([0.1, 0, 0]).door_open
+    with pytest.raises(ValueError):
+        obs_mod.dishwasher_state([0, 0])
+
+
+def test_tokens_from_perception_equal_the_task_domains_tokens():
+    state = scene_state()
+    p = obs_mod.observation_from_detections(detections_of(state), obs_mod.DishwasherState(True, state.rack_out))
+    got = obs_mod.perceived_pick_tokens(p, timestep=4)
+    want = pick_tokens(observe(state), timestep=4)
+    assert len(got) == len(want)
+    assert np.allclose(got.extents, want.extents) and np.array_equal(got.marker, want.marker)
+    assert np.array_equal(got.pickable, want.pickable) and np.all(got.timestep == 4)
+    # counter dishes keep the measured position; rack dishes sit exactly on their candidate
+    assert np.allclose(got.pose[:2, :3], want.pose[:2, :3], atol=0.006)
+    assert np.allclose(got.pose[2:], want.pose[2:], atol=1e-6)
+    assert p.candidates == {2: 3, 3: 1}
+
+
+def test_place_tokens_follow_the_rules_of_the_rebuilt_state():
+    state = scene_state()
+    p = obs_mod.observation_from_detections(detections_of(state), obs_mod.DishwasherState(True, state.rack_out))
+    tokens, actions = obs_mod.perceived_place_tokens(p, ref=0, timestep=2)
+    want = place_options(state, 0)
+    assert actions == [a for a, _ in want]
+    assert np.all(tokens.marker[:-1] == MARKER_PLACE) and actions[-1] == Action("sink", 0)
+
+
+def test_hidden_sink_and_unknown_detections_are_left_out_with_a_reason():
+    dets = [det("cup", [0.1, 0.6, 0.5, 1, 0, 0, 0], "counter"),
+            det("glass", [0.6, 0.0, 0.47, 1, 0, 0, 0], "top"),
+            det("glass", [0.4, -0.6, 0.3, 1, 0, 0, 0], "sink"),
+            det(UNKNOWN_CATEGORY, [0.2, 0.9, 0.5, 1, 0, 0, 0], "counter")]
+    p = obs_mod.observation_from_detections(dets, obs_mod.DishwasherState(True, {"top": False, "bottom": False}))
+    assert [d.ref for d in p.observation.dishes] == [0]
+    reasons = [r for _d, r in p.left_out]
+    assert any("pushed in" in r for r in reasons) and any("sink" in r for r in reasons)
+    assert any("unknown" in r for r in reasons)
+    t = obs_mod.perceived_pick_tokens(p, 0)
+    assert t.refs == [0, "door", "top", "bottom", "act"] and t.marker[0] == MARKER_OBJECT
+
+
+def test_real2sim_map_moves_counter_dishes():
+    maps = Real2SimMaps({"counter": WorkAreaMap(np.array([[1, 0, 0.05], [0, 1, -0.02], [0, 0, 1.0]]))})
+    p = obs_mod.observation_from_detections([det("cup", [0.1, 0.6, 0.5, 1, 0, 0, 0], "counter")],
+                                            obs_mod.DishwasherState(False, {"top": False, "bottom": False}), maps)
+    assert np.allclose(p.observation.dishes[0].pose_W[:3], [0.15, 0.58, 0.5])
+    assert math.isclose(p.observation.dishes[0].pose_W[3], 1.0)
