@@ -45,7 +45,6 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.geometry import (
     CollisionFilterDeclaration,
-    GeometrySet,
     MakeRenderEngineVtk,
     Meshcat,
     MeshcatVisualizer,
@@ -285,7 +284,8 @@ def dish_poses(station: Diagram, context: Context) -> dict[str, RigidTransform]:
     """Ground truth: dish instance name -> X_WO now."""
     plant = station_plant(station)
     pc = plant.GetMyContextFromRoot(context)
-    return {
-        d.name: plant.EvalBodyPoseInWorld(pc, plant.GetBodyByName("body", plant.GetModelInstanceByName(d.name)))
-        for d in station_dishes(station)
-    }
+    out = {}
+    for d in station_dishes(station):
+        body = plant.GetBodyByName("body", plant.GetModelInstanceByName(d.name))
+        out[d.name] = plant.EvalBodyPoseInWorld(pc, body)
+    return out

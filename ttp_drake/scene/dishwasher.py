@@ -134,12 +134,21 @@ def kitchen_parts() -> list[Part]:
         _box("counter", (*c.size, top), (*c.center, top / 2), _WOOD),
         _box("pedestal", (2 * PEDESTAL_HALF_M, 2 * PEDESTAL_HALF_M, bz), (bx, by, bz / 2), _DARK),
         _box("sink_cabinet", (lx, ly, sink_floor), (sx, sy, sink_floor / 2), _WHITE),
-        _box("sink_front", (t, ly, layout.SINK_DEPTH_M), (s.x_min + t / 2, sy, sink_floor + layout.SINK_DEPTH_M / 2), _STEEL),
-        _box("sink_back", (t, ly, layout.SINK_DEPTH_M), (s.x_max - t / 2, sy, sink_floor + layout.SINK_DEPTH_M / 2), _STEEL),
-        _box("sink_left", (lx, t, layout.SINK_DEPTH_M), (sx, s.y_max - t / 2, sink_floor + layout.SINK_DEPTH_M / 2), _STEEL),
-        _box("sink_right", (lx, t, layout.SINK_DEPTH_M), (sx, s.y_min + t / 2, sink_floor + layout.SINK_DEPTH_M / 2), _STEEL),
+        *_sink_walls(s, sink_floor, t),
     ]
     return parts
+
+
+def _sink_walls(s: layout.Box2, floor_z: float, t: float) -> list[Part]:
+    h = layout.SINK_DEPTH_M
+    (sx, sy), (lx, ly) = s.center, s.size
+    z = floor_z + h / 2
+    return [
+        _box("sink_front", (t, ly, h), (s.x_min + t / 2, sy, z), _STEEL),
+        _box("sink_back", (t, ly, h), (s.x_max - t / 2, sy, z), _STEEL),
+        _box("sink_left", (lx, t, h), (sx, s.y_max - t / 2, z), _STEEL),
+        _box("sink_right", (lx, t, h), (sx, s.y_min + t / 2, z), _STEEL),
+    ]
 
 
 def kitchen_sdf() -> str:

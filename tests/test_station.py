@@ -1,0 +1,334 @@
+"""The station in real physics: resting dishes, racks sliding with dishes, grasps, pushes,
+cameras that see the dishes where the plant has them, and a Meshcat recording that renders."""
+
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+from pydrake.common.schema import Transform
+from pydrake.common.value import AbstractValue
+from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.sensors import ImageDepth32F, ImageRgba8U
+
+from ttp_drake.scenario import DishSpawn, DishwasherInit, Scenario, load_scenario
+from ttp_drake.scene import motions
+from ttp_drake.scene.dishes import WALL_M
+from ttp_drake.scene.images import depth_array, depth_to_points_W
+from ttp_drake.station import (
+    MakeStation,
+    dish_poses,
+    fix_commands,
+    make_meshcat,
+    meshcat_visualizer,
+    station_dishes,
+    station_plant,
+)
+from ttp_drake.task import layout
+from ttp_drake.task.categories import category
+
+W = motions.Waypoint
+
+
+def _spawn(cat: str, xyz, yaw_deg: float = 0.0, quat=None) -> DishSpawn:
+    t = Transform()
+    t.translation = list(xyz)
+    if quat is not None:
+        t.set_rotation_quaternion(np.asarray(quat, float))  # w, x, y, z
+    else:
+        t.set_rotation_rpy_deg([0.0, 0.0, yaw_deg])
+    return DishSpawn(cat, t)
+
+
+def _sim(scenario):
+    station = MakeStation(scenario)
+    sim = Simulator(station)
+    ctx = sim.get_mutable_context()
+    fix_commands(station, ctx, scenario)
+    return station, sim, ctx
+
+
+def test_exported_ports():
+    station = MakeStation(load_scenario())
+    ins = {station.get_input_port(i).get_name(): station.get_input_port(i)
+           for i in range(station.num_input_ports())}
+    outs = {station.get_output_port(i).get_name(): station.get_output_port(i)
+            for i in range(station.num_output_ports())}
+    assert set(ins) == {"panda.position", "hand.position"}
+    assert ins["panda.position"].size() == 7 and ins["hand.position"].size() == 1
+    sizes = {"panda.position_measured": 7, "panda.velocity_estimated": 7,
+             "panda.state_estimated": 14, "hand.state": 2, "dishwasher.state": 6}
+    for name, n in sizes.items():
+        assert outs[name].size() == n, name
+    for i in range(3):
+        ctx = station.CreateDefaultContext()
+        rgb = outs[f"camera{i}.rgb_image"].Allocate()
+        depth = outs[f"camera{i}.depth_image"].Allocate()
+        assert isinstance(rgb.get_value(), ImageRgba8U)
+        assert isinstance(depth.get_value(), ImageDepth32F)
+        del ctx
+    for name in ("body_poses", "query_object", "contact_results", "plant.state"):
+        assert name in outs
+    assert isinstance(outs["query_object"].Allocate(), AbstractValue)
+
+
+@pytest.mark.slow
+def test_dishes_rest_on_the_counter():
+    """Every category, resting on the counter, drifts less than 2 mm in 2 s."""
+    s = load_scenario()
+    hz = category("tray").half_extents_m[2]
+    s.dishes.append(_spawn("tray", (-0.25, 0.75, layout.COUNTER_TOP_Z_M + hz), 90.0))
+    s.cameras = []
+    station, sim, ctx = _sim(s)
+    assert sorted(d.category for d in station_dishes(station)) == sorted(
+        ["glass", "cup", "small_bowl", "small_plate", "big_bowl", "big_plate", "tray"])
+    start = dish_poses(station, ctx)
+    sim.AdvanceTo(2.0)
+    end = dish_poses(station, ctx)
+    for name, X in start.items():
+        drift = np.linalg.norm(end[name].translation() - X.translation())
+        assert drift < 0.002, f"{name} drifted {drift * 1000:.2f} mm"
+        tilt = (end[name].rotation().inverse() @ X.rotation()).ToAngleAxis().angle()
+        assert tilt < 0.01, f"{name} turned {tilt:.3f} rad"
+
+
+def _rack_joint_dofs(plant):
+    dw = plant.GetModelInstanceByName("dishwasher")
+    return {r: plant.GetJointByName(f"{r}_rack_slide", dw).velocity_start() for r in layout.RACKS}
+
+
+@pytest.mark.slow
+def test_dishes_stay_in_the_racks_while_they_slide():
+    """A cup in the top rack and a bowl in the bottom rack ride the racks in and out."""
+    out = {r: layout.rack(r).travel_m for r in layout.RACKS}
+    cup = layout.candidates("top", "cup")[4]
+    bowl = layout.candidates("bottom", "big_bowl")[1]
+    s = Scenario(
+        dishes=[_spawn("cup", layout.dish_in_rack_pose_W(cup, True)[:3]),
+                _spawn("big_bowl", layout.dish_in_rack_pose_W(bowl, True)[:3])],
+        dishwasher=DishwasherInit(door_rad=layout.DISHWASHER.door_open_rad,
+                                  top_rack_m=out["top"], bottom_rack_m=out["bottom"]),
+    )
+    station, sim, ctx = _sim(s)
+    plant = station_plant(station)
+    pc = plant.GetMyContextFromRoot(ctx)
+    dofs = _rack_joint_dofs(plant)
+    dw = plant.GetModelInstanceByName("dishwasher")
+    racks = {r: plant.GetBodyByName(f"{r}_rack", dw) for r in layout.RACKS}
+    names = {d.category: d.name for d in station_dishes(station)}
+    in_rack = {"top": names["cup"], "bottom": names["big_bowl"]}
+
+    def X_RO():
+        poses = dish_poses(station, ctx)
+        return {r: plant.EvalBodyPoseInWorld(pc, racks[r]).inverse() @ poses[in_rack[r]]
+                for r in layout.RACKS}
+
+    sim.AdvanceTo(0.3)
+    start = X_RO()
+    # Drive both rack joints with a force (a PD on the joint) through out -> in -> out.
+    plan = [(0.3, 1.0), (1.5, 0.0), (2.0, 0.0), (3.2, 1.0), (3.6, 1.0)]
+    force_port = plant.get_applied_generalized_force_input_port()
+    lowest = {r: 1.0 for r in layout.RACKS}
+    t = 0.3
+    while t < plan[-1][0]:
+        t += 0.01
+        for (t0, a), (t1, b) in zip(plan, plan[1:]):
+            if t0 <= t <= t1:
+                u = (t - t0) / (t1 - t0)
+                frac = a + (b - a) * (3 * u**2 - 2 * u**3)
+        tau = np.zeros(plant.num_velocities())
+        v = plant.GetVelocities(pc)
+        q = plant.GetPositions(pc)
+        for r, i in dofs.items():
+            x = q[plant.get_joint(plant.GetJointByName(f"{r}_rack_slide", dw).index()).position_start()]
+            tau[i] = 400.0 * (frac * out[r] - x) - 40.0 * v[i]
+            lowest[r] = min(lowest[r], x / out[r])
+        force_port.FixValue(pc, tau)
+        sim.AdvanceTo(t)
+    assert all(v < 0.05 for v in lowest.values()), f"racks did not go in: {lowest}"
+    end = X_RO()
+    for r in layout.RACKS:
+        moved = np.linalg.norm(end[r].translation() - start[r].translation())
+        assert moved < 0.01, f"the dish in the {r} rack moved {moved * 1000:.1f} mm in the rack"
+        assert end[r].translation()[2] == pytest.approx(start[r].translation()[2], abs=0.003)
+
+
+def _grasp_points(cat: str, c: np.ndarray):
+    """TCP position of a top-down pinch on the dish's wall (or rim) at its -y side."""
+    hx, hy, hz = category(cat).half_extents_m
+    if cat == "cup":
+        axis, r, z = c + [-hx + hy, 0, 0], hy - WALL_M / 2, c[2] + hz - 0.03
+    elif cat == "glass":
+        axis, r, z = c, min(hx, hy) - WALL_M / 2, c[2] + hz - 0.03
+    else:  # plates: pinch the rim, fingertips above the plate's base
+        axis, r, z = c, min(hx, hy) - WALL_M / 2 - 0.002, c[2] - hz + 0.016
+    p = np.array([axis[0], axis[1] - r, z])
+    return p
+
+
+def _pick(cat: str, close: bool):
+    """Approach, pinch (or not), lift 10 cm, hold 2 s. Returns (z start, z lifted, z end, width)."""
+    hz = category(cat).half_extents_m[2]
+    c = np.array([0.45, 0.45, layout.COUNTER_TOP_Z_M + hz])
+    s = Scenario(dishes=[_spawn(cat, c)])
+    station, sim, ctx = _sim(s)
+    name = station_dishes(station)[0].name
+    m = motions.arm_model()
+    p = _grasp_points(cat, c)
+    R = motions.R_WG_DOWN_Y
+    q0 = np.array(s.panda.q0)
+    q_pre = motions.solve_ik(m, RigidTransform(R, p + [0, 0, 0.12]), q0)
+    q_g = motions.solve_ik(m, RigidTransform(R, p), q_pre)
+    q_up = motions.solve_ik(m, RigidTransform(R, p + [0, 0, 0.10]), q_g)
+    w = 0.0 if close else 0.08  # closing drives the fingers past the wall
+    motions.run_waypoints(sim, station, [W(0, q0, 0.08), W(1.5, q_pre, 0.08), W(2.5, q_g, 0.08),
+                                         W(3.0, q_g, w), W(3.5, q_g, w)])
+    z0 = dish_poses(station, ctx)[name].translation()[2]
+    motions.run_waypoints(sim, station, [W(3.5, q_g, w), W(4.5, q_up, w), W(4.7, q_up, w)])
+    z1 = dish_poses(station, ctx)[name].translation()[2]
+    motions.run_waypoints(sim, station, [W(4.7, q_up, w), W(6.7, q_up, w)])
+    z2 = dish_poses(station, ctx)[name].translation()[2]
+    width = station.GetOutputPort("hand.state").Eval(ctx)[0]
+    return c[2], z0, z1, z2, width
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("cat", ["cup", "small_plate", "glass"])
+def test_hand_lifts_and_holds(cat):
+    z_rest, z0, z1, z2, width = _pick(cat, close=True)
+    assert z0 == pytest.approx(z_rest, abs=0.01), "the dish was disturbed before the lift"
+    assert 0.0 < width < 0.01, f"the fingers should pinch a 4 mm wall, width {width}"
+    # Plates droop a little about the pinch (their centre of mass is 7 cm away).
+    assert z1 - z_rest > (0.09 if cat != "small_plate" else 0.06), f"lifted only {z1 - z_rest:.3f} m"
+    assert abs(z2 - z1) < 0.005, f"slipped {z1 - z2:.4f} m while held 2 s"
+
+
+@pytest.mark.slow
+def test_open_hand_lifts_nothing():
+    z_rest, z0, z1, z2, width = _pick("cup", close=False)
+    assert width == pytest.approx(0.08, abs=1e-3)
+    assert abs(z2 - z_rest) < 0.002 and abs(z1 - z_rest) < 0.002
+
+
+# Hand pointing along +x (towards the dishwasher), fingers closing along world y.
+R_WG_FORWARD = RotationMatrix(np.array([[0, 0, 1.0], [0, 1.0, 0], [-1.0, 0, 0]]))
+
+
+@pytest.mark.slow
+def test_hand_pushes_a_rack_in_up_to_its_limit():
+    s = Scenario(dishwasher=DishwasherInit(door_rad=layout.DISHWASHER.door_open_rad,
+                                           top_rack_m=0.25))
+    station, sim, ctx = _sim(s)
+    m = motions.arm_model()
+    q0 = np.array(s.panda.q0)
+    z = layout.rack("top").floor_z_m + 0.03  # fingertips on the rack's front wall
+    qa = motions.solve_ik(m, RigidTransform(R_WG_FORWARD, [0.45, 0, z]), q0)
+    # Far enough to push the rack 2 cm past fully in: its joint limit must stop it.
+    front_in = layout.rack("top").center_in_x_m - layout.rack("top").inner_size_m[0] / 2
+    qb = motions.solve_ik(m, RigidTransform(R_WG_FORWARD, [front_in + 0.01, 0, z]), qa)
+    seen = []
+    motions.run_waypoints(
+        sim, station, [W(0, q0, 0.08), W(0.5, q0, 0.0), W(2.0, qa, 0.0), W(4.0, qb, 0.0),
+                       W(4.5, qb, 0.0)],
+        monitor=lambda c: seen.append(station.GetOutputPort("dishwasher.state").Eval(c)[:3]))
+    seen = np.array(seen)
+    assert seen[0, 1] == pytest.approx(0.25, abs=1e-3)
+    assert seen[-1, 1] == pytest.approx(0.0, abs=2e-3), "the rack was pushed fully in"
+    assert seen[:, 1].min() > -1e-3 and seen[:, 1].max() < 0.25 + 1e-3, "within its limits"
+    assert np.allclose(seen[:, 2], 0.0, atol=1e-6), "the other rack did not move"
+
+
+@pytest.mark.slow
+def test_hand_pushes_the_door_open_up_to_its_limit():
+    s = Scenario(dishwasher=DishwasherInit(door_rad=0.8))
+    station, sim, ctx = _sim(s)
+    m = motions.arm_model()
+    q0 = np.array(s.panda.q0)
+    R = motions.R_WG_DOWN_X
+    qa = motions.solve_ik(m, RigidTransform(R, [0.42, 0, 0.45]), q0)
+    # Down to 5 mm below the flat door's inner face: the hinge's limit must stop it.
+    qb = motions.solve_ik(m, RigidTransform(R, [0.42, 0, layout.DISHWASHER.hinge_z_m]), qa)
+    seen = []
+    motions.run_waypoints(
+        sim, station, [W(0, q0, 0.08), W(0.5, q0, 0.0), W(2.0, qa, 0.0), W(4.0, qb, 0.0),
+                       W(4.5, qb, 0.0)],
+        monitor=lambda c: seen.append(station.GetOutputPort("dishwasher.state").Eval(c)[:3]))
+    seen = np.array(seen)
+    limit = layout.DISHWASHER.door_open_rad
+    assert seen[0, 0] == pytest.approx(0.8, abs=1e-3)
+    assert seen[-1, 0] == pytest.approx(limit, abs=0.02), "the door was pushed open"
+    assert seen[:, 0].max() < limit + 1e-3 and seen[:, 0].min() > 0.8 - 1e-3
+
+
+@pytest.mark.slow
+def test_cameras_see_the_dishes_where_the_plant_has_them():
+    """Every depth pixel labelled as a dish back-projects into that dish's box (1 cm)."""
+    s = load_scenario()
+    station = MakeStation(s)
+    ctx = station.CreateDefaultContext()
+    fix_commands(station, ctx, s)
+    plant = station_plant(station)
+    poses = dish_poses(station, ctx)
+    seen = {d.name: 0 for d in station_dishes(station)}
+    for cam in s.cameras:
+        sensor = station.GetSubsystemByName(f"rgbd_sensor_{cam.name}")
+        core = sensor.default_depth_render_camera().core()
+        K = core.intrinsics().intrinsic_matrix()
+        X_WD = station.GetOutputPort(f"{cam.name}.X_WB").Eval(ctx) @ core.sensor_pose_in_camera_body()
+        depth = depth_array(station.GetOutputPort(f"{cam.name}.depth_image").Eval(ctx))
+        labels = np.array(station.GetOutputPort(f"{cam.name}.label_image").Eval(ctx).data)[:, :, 0]
+        assert np.isfinite(depth).mean() > 0.5, f"{cam.name} sees mostly nothing"
+        p_W = depth_to_points_W(depth, K, X_WD)
+        for d in station_dishes(station):
+            body = plant.GetBodyByName("body", plant.GetModelInstanceByName(d.name))
+            pts = p_W[labels == int(body.index())]
+            pts = pts[np.all(np.isfinite(pts), axis=1)]
+            seen[d.name] += len(pts)
+            if len(pts) == 0:
+                continue
+            X_OW = poses[d.name].inverse()
+            p_O = (X_OW.rotation().matrix() @ pts.T).T + X_OW.translation()
+            excess = (np.abs(p_O) - np.array(category(d.category).half_extents_m)).max()
+            assert excess < 0.01, f"{cam.name} sees {d.name} {excess * 100:.1f} cm off"
+    for name, n in seen.items():
+        assert n > 500, f"{name} seen by too few pixels ({n})"
+
+
+def _red_pixels(png_path) -> tuple[int, np.ndarray]:
+    import matplotlib.image
+
+    img = matplotlib.image.imread(str(png_path))[:, :, :3]
+    return int(((img[:, :, 0] > 0.5) & (img[:, :, 1] < 0.25) & (img[:, :, 2] < 0.25)).sum()), img
+
+
+@pytest.mark.slow
+def test_meshcat_recording_renders_in_headless_chromium(tmp_path):
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    if chromium is None:
+        pytest.skip("Debian's chromium is not installed (make setup installs it)")
+    s = load_scenario()
+    s.cameras = []
+    meshcat = make_meshcat()
+    assert meshcat.web_url().startswith("http://localhost:")
+    station = MakeStation(s, meshcat)
+    sim = Simulator(station)
+    fix_commands(station, sim.get_mutable_context(), s)
+    meshcat.SetCameraPose([-0.9, 1.4, 1.5], [0.45, 0.1, 0.45])
+    vis = meshcat_visualizer(station)
+    vis.StartRecording()
+    sim.AdvanceTo(0.2)
+    vis.StopRecording()
+    vis.PublishRecording()
+    page = tmp_path / "station.html"
+    page.write_text(meshcat.StaticHtml())
+    shot = tmp_path / "station.png"
+    subprocess.run(
+        [chromium, "--headless=new", "--no-sandbox", "--use-gl=angle", "--use-angle=swiftshader",
+         "--enable-unsafe-swiftshader", "--window-size=1024,768", "--virtual-time-budget=8000",
+         f"--user-data-dir={tmp_path / 'profile'}", f"--screenshot={shot}", page.as_uri()],
+        check=True, capture_output=True, timeout=120,
+    )
+    red, img = _red_pixels(shot)
+    assert img.std() > 0.05, "the screenshot is blank"
+    assert red > 30, "the red cup is not in the picture"
