@@ -102,7 +102,9 @@ def depth_to_points_C(depth: np.ndarray, K: Intrinsics, rgb: np.ndarray | None =
 def transform_points(X_AB: np.ndarray, p_B: np.ndarray) -> np.ndarray:
     """p_A = X_AB p_B for a 4x4 homogeneous transform (or a Drake RigidTransform)."""
     T = X_AB.GetAsMatrix4() if hasattr(X_AB, "GetAsMatrix4") else np.asarray(X_AB, dtype=float)
-    return p_B @ T[:3, :3].T + T[:3, 3]
+    # einsum, not `@`: a (N, 3) x (3, 3) product gains nothing from BLAS threads, and on a
+    # busy machine their start-up costs more than the product.
+    return np.einsum("ij,nj->ni", T[:3, :3], p_B) + T[:3, 3]
 
 
 def camera_cloud_W(depth: np.ndarray, rgb: np.ndarray | None, K: Intrinsics, X_WC,
@@ -130,7 +132,10 @@ class WorkArea:
 
     def contains(self, xyz: np.ndarray) -> np.ndarray:
         xyz = np.asarray(xyz).reshape(-1, 3)
-        return np.all((xyz >= np.asarray(self.lo)) & (xyz <= np.asarray(self.hi)), axis=1)
+        m = (xyz[:, 0] >= self.lo[0]) & (xyz[:, 0] <= self.hi[0])
+        m &= (xyz[:, 1] >= self.lo[1]) & (xyz[:, 1] <= self.hi[1])
+        m &= (xyz[:, 2] >= self.lo[2]) & (xyz[:, 2] <= self.hi[2])
+        return m
 
 
 WORK_AREA_NAMES: tuple[str, ...] = ("counter", "top", "bottom", "sink")
@@ -165,12 +170,16 @@ def crop_to_work_areas(cloud: Cloud, areas: dict[str, WorkArea] | None = None) -
     overlap (the racks' travel above the open door) the first area in
     `WORK_AREA_NAMES` order that contains a point claims it."""
     areas = areas or work_areas()
-    label = np.full(len(cloud), -1, dtype=np.int8)
+    lo = np.min([a.lo for a in areas.values()], axis=0)
+    hi = np.max([a.hi for a in areas.values()], axis=0)
+    near = np.flatnonzero(WorkArea("all", tuple(lo), tuple(hi), 0.0).contains(cloud.xyz))
+    xyz = cloud.xyz[near]
+    label = np.full(len(near), -1, dtype=np.int8)
     for i, name in enumerate(WORK_AREA_NAMES):
         if name in areas:
-            label[(label < 0) & areas[name].contains(cloud.xyz)] = i
-    keep = label >= 0
-    return Cloud(cloud.xyz[keep], cloud.rgb[keep], label[keep])
+            label[(label < 0) & areas[name].contains(xyz)] = i
+    keep = near[label >= 0]
+    return Cloud(cloud.xyz[keep], cloud.rgb[keep], label[label >= 0])
 
 
 def voxel_downsample(cloud: Cloud, voxel_m: float) -> Cloud:
@@ -185,12 +194,10 @@ def voxel_downsample(cloud: Cloud, voxel_m: float) -> Cloud:
     flat = (keys[:, 0] * span[1] + keys[:, 1]) * span[2] + keys[:, 2]
     flat = flat * (len(WORK_AREA_NAMES) + 1) + (cloud.area.astype(np.int64) + 1)
     uniq, inverse, counts = np.unique(flat, return_inverse=True, return_counts=True)
-    xyz = np.zeros((len(uniq), 3))
-    rgb = np.zeros((len(uniq), 3))
-    np.add.at(xyz, inverse, cloud.xyz)
-    np.add.at(rgb, inverse, cloud.rgb)
-    xyz /= counts[:, None]
-    rgb /= counts[:, None]
+    inverse = inverse.reshape(-1)
+    n = len(uniq)
+    xyz = np.column_stack([np.bincount(inverse, cloud.xyz[:, k], n) for k in range(3)]) / counts[:, None]
+    rgb = np.column_stack([np.bincount(inverse, cloud.rgb[:, k], n) for k in range(3)]) / counts[:, None]
     area = (uniq % (len(WORK_AREA_NAMES) + 1) - 1).astype(np.int8)
     return Cloud(xyz, rgb, area)
 

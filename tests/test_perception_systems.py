@@ -1,0 +1,91 @@
+"""System-level: the station's rendered cameras -> PointCloudFusion -> ObjectSegmenter -> Tokenizer."""
+
+import numpy as np
+import pytest
+
+pytest.importorskip("pydrake")
+
+from pydrake.systems.analysis import Simulator  # noqa: E402
+from pydrake.systems.framework import DiagramBuilder  # noqa: E402
+
+from ttp_drake.scenario import DEFAULT_SCENARIO_FILE, load_scenario_string  # noqa: E402
+from ttp_drake.station import MakeStation, fix_commands, station_dishes, station_plant  # noqa: E402
+from ttp_drake.systems.perception import add_perception  # noqa: E402
+from ttp_drake.task import layout  # noqa: E402
+from ttp_drake.task.tokens import MARKER_OBJECT  # noqa: E402
+
+
+def scenario_with_open_dishwasher():
+    """The default scenario's six counter dishes, the door open, the top rack out with a glass
+    on one of its candidates (the bottom rack stays in: under the top rack it is hidden)."""
+    c = layout.candidates("top", "glass")[2]
+    p = layout.dish_in_rack_pose_W(c, True)
+    text = DEFAULT_SCENARIO_FILE.read_text().replace(
+        "  random_dishes: {count: 0, seed: 0}",
+        f"  - category: glass\n    X_WO: {{translation: [{p[0]}, {p[1]}, {p[2]}]}}\n"
+        "  random_dishes: {count: 0, seed: 0}").replace(
+        "dishwasher: {door_rad: 0.0, top_rack_m: 0.0, bottom_rack_m: 0.0}",
+        f"dishwasher: {{door_rad: {layout.DISHWASHER.door_open_rad}, top_rack_m: 0.45, bottom_rack_m: 0.0}}")
+    return load_scenario_string(text, origin="test"), c.index
+
+
+@pytest.fixture(scope="module")
+def diagram():
+    scenario, cand = scenario_with_open_dishwasher()
+    b = DiagramBuilder()
+    station = b.AddSystem(MakeStation(scenario))
+    systems = add_perception(b, station, scenario.cameras)
+    d = b.Build()
+    return d, station, systems, scenario, cand
+
+
+def truth(station, context):
+    plant = station_plant(station)
+    pc = plant.GetMyContextFromRoot(context)
+    out = []
+    for info in station_dishes(station):
+        body = plant.GetBodyByName("body", plant.GetModelInstanceByName(info.name))
+        out.append((info.category, plant.EvalBodyPoseInWorld(pc, body).translation()))
+    return out
+
+
+@pytest.mark.slow
+def test_rendered_station_to_tokens_matches_ground_truth(diagram):
+    d, station, ps, scenario, cand = diagram
+    ctx = d.CreateDefaultContext()
+    fix_commands(station, station.GetMyContextFromRoot(ctx), scenario)
+    tctx = ps.tokenizer.GetMyContextFromRoot(ctx)
+    tokens = ps.tokenizer.GetOutputPort("pick_tokens").Eval(tctx)
+    perceived = ps.tokenizer.GetOutputPort("observation").Eval(tctx)
+    obs = perceived.observation
+    assert obs.door_open and obs.rack_out == {"top": True, "bottom": False}
+    gt = truth(station, ctx)
+    assert len(obs.dishes) == len(gt) == 7 and perceived.left_out == []
+    for category, p in gt:
+        d_ = min(obs.dishes, key=lambda o: np.linalg.norm(o.pose_W[:3] - p))
+        assert d_.category == category
+        assert np.linalg.norm(d_.pose_W[:3] - p) < 0.01, (category, d_.pose_W, p)
+        assert d_.on_counter == (p[1] > 0.3)
+    assert list(perceived.candidates.values()) == [cand]
+    assert tokens.refs[-4:] == ["door", "top", "bottom", "act"]
+    assert np.all(tokens.marker[:7] == MARKER_OBJECT) and tokens.pickable[:7].sum() == 6
+    pc = ps.fusion.GetOutputPort("point_cloud").Eval(ps.fusion.GetMyContextFromRoot(ctx))
+    assert pc.size() > 10000 and pc.has_rgbs()
+
+
+@pytest.mark.slow
+def test_systems_compute_only_when_asked_and_once_per_decision(diagram):
+    d, station, ps, scenario, _ = diagram
+    sim = Simulator(d)
+    ctx = sim.get_mutable_context()
+    fix_commands(station, station.GetMyContextFromRoot(ctx), scenario)
+    before = ps.fusion.calls, ps.segmenter.calls, ps.tokenizer.calls
+    sim.AdvanceTo(0.01)  # physics steps: nobody asks for tokens, nothing is computed
+    assert (ps.fusion.calls, ps.segmenter.calls, ps.tokenizer.calls) == before
+    tctx = ps.tokenizer.GetMyContextFromRoot(ctx)
+    for _ in range(3):  # one decision asks three times: one computation
+        ps.tokenizer.GetOutputPort("pick_tokens").Eval(tctx)
+    assert ps.fusion.calls == before[0] + 1 and ps.segmenter.calls == before[1] + 1
+    sim.AdvanceTo(0.02)  # the next decision sees new images
+    ps.tokenizer.GetOutputPort("pick_tokens").Eval(tctx)
+    assert ps.fusion.calls == before[0] + 2
