@@ -89,3 +89,12 @@ def test_prompt_tokens_come_from_the_chosen_indices(samples):
     assert st.pick.refs[st.pick_index] == sess.actions[0].target
     seq = T.prompt_seq(pr)
     assert np.allclose(seq["pose"][0], st.pick.pose[st.pick_index])
+
+
+def test_prompts_show_the_situations_categories_when_the_data_allows(samples):
+    for p, ss in samples.items():
+        for i, s in enumerate(ss):
+            cands = D.prompt_candidates(ss, i)
+            assert i not in cands and cands
+            best = max(len(s.categories & ss[j].categories) for j in range(len(ss)) if j != i)
+            assert all(len(s.categories & ss[j].categories) == best for j in cands)

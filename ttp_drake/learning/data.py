@@ -33,6 +33,20 @@ class SessionSample:
     path: str
     prompt: Seq  # this session's choices, as a prompt
     decisions: list[Seq]  # this session's decisions, as a situation
+    categories: frozenset = frozenset()  # the dish categories of the session
+
+
+def prompt_candidates(sessions: list[SessionSample], i: int) -> list[int]:
+    """Sessions that may prompt situation i: every other session of the preference that shows
+    all the categories the situation holds; if none does, those that show the most of them
+    (a prompt that never shows a category cannot teach where it goes)."""
+    others = [j for j in range(len(sessions)) if j != i]
+    if not others:
+        return [i]
+    need = sessions[i].categories
+    cover = [len(need & sessions[j].categories) for j in others]
+    best = max(cover)
+    return [j for j, c in zip(others, cover) if c == best]
 
 
 def session_prompt(session: Session) -> Prompt:
@@ -42,7 +56,8 @@ def session_prompt(session: Session) -> Prompt:
 def sample_of(session: Session, path: str = "", by_category: bool = True) -> SessionSample:
     prompt = session_prompt(session)
     decisions = [d for st in prompt.steps for d in decision_seqs(st, by_category)]
-    return SessionSample(session.preference.canonical_name, path, prompt_seq(prompt), decisions)
+    cats = frozenset(d.category for d in session.initial_state.dishes)
+    return SessionSample(session.preference.canonical_name, path, prompt_seq(prompt), decisions, cats)
 
 
 def session_files(data_dir: str | Path) -> dict[str, list[Path]]:
@@ -98,6 +113,7 @@ class PairStream:
             raise UserError("no training sessions")
         self.seed, self.batch_pairs, self.k = seed, batch_pairs, decisions_per_pair
         self._perm_cache: dict[int, np.ndarray] = {}
+        self.candidates = {p: [prompt_candidates(ss, i) for i in range(len(ss))] for p, ss in samples.items()}
 
     def __len__(self) -> int:
         return len(self.items)
@@ -113,10 +129,8 @@ class PairStream:
         pref, i = self.items[self._perm(epoch)[pos]]
         rng = np.random.default_rng([self.seed, epoch, pos])
         sessions = self.samples[pref]
-        j = i
-        if len(sessions) > 1:
-            j = int(rng.integers(len(sessions) - 1))
-            j += j >= i  # any session of the preference but the situation itself
+        cands = self.candidates[pref][i]
+        j = cands[int(rng.integers(len(cands)))]
         sit = sessions[i]
         n = len(sit.decisions)
         dec = sorted(rng.choice(n, size=min(self.k, n), replace=False).tolist())
@@ -131,7 +145,8 @@ class PairStream:
 
 def validation_pairs(samples: dict[str, list[SessionSample]], seed: int, limit: int) -> list[Pair]:
     """Fixed validation pairs: every session as situation (all its decisions) with a prompt
-    drawn once from (seed, 'val'); at most `limit`, spread over the preferences."""
+    drawn once from (seed, 'val') among its `prompt_candidates`; at most `limit`, spread over
+    the preferences."""
     rng = np.random.default_rng([seed, 7919])
     pairs = []
     prefs = sorted(samples)
@@ -141,10 +156,8 @@ def validation_pairs(samples: dict[str, list[SessionSample]], seed: int, limit: 
             ss = samples[p]
             if i >= len(ss):
                 continue
-            j = i
-            if len(ss) > 1:
-                j = int(rng.integers(len(ss) - 1))
-                j += j >= i
+            cands = prompt_candidates(ss, i)
+            j = cands[int(rng.integers(len(cands)))]
             pairs.append(Pair(ss[j], ss[i], list(range(len(ss[i].decisions)))))
             if len(pairs) >= limit:
                 return pairs

@@ -101,7 +101,13 @@ class Trainer:
     when `config_given` (so a finished run can be extended)."""
 
     def __init__(self, data_dir: str | Path, out_dir: str | Path, cfg: Config, resume: bool = False,
-                 progress: bool = True, command: str | None = None, config_given: bool = True):
+                 progress: bool = True, command: str | None = None, config_given: bool = True,
+                 on_validation=None):
+        """`on_validation(trainer, row) -> bool`, if given, runs after every validation (the
+        training benchmark's closed-loop checks); its time is not counted as training time;
+        returning True stops the run."""
+        self.on_validation = on_validation
+        self.callback_s = 0.0
         self.data_dir, self.out = Path(data_dir), Path(out_dir)
         self.cfg = cfg
         self.config_given = config_given
@@ -323,6 +329,13 @@ class Trainer:
                 if self.bad >= t.patience:
                     self.stop_reason = f"early stopping: no better validation loss in {t.patience} validations"
                 self._write(improved)
+                if self.on_validation is not None:
+                    c0 = time.perf_counter()
+                    if self.on_validation(self, row):
+                        self.stop_reason = "stopped by the validation callback"
+                    spent = time.perf_counter() - c0
+                    self.callback_s += spent
+                    start += spent  # callback time is not training time
                 bar.set_postfix(loss=f"{row['train_loss']:.3f}", val_acc=f"{v['val_category_accuracy']:.3f}",
                                 val_place=f"{v['val_place_accuracy']:.3f}")
         bar.close()
