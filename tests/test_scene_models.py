@@ -37,6 +37,8 @@ def _part_corners(p: Part) -> np.ndarray:
         h = np.array(p.size) / 2
     elif p.shape == "cylinder":
         h = np.array([p.size[0], p.size[0], p.size[1] / 2])
+    elif p.shape == "sphere":
+        h = np.array([p.size[0]] * 3)
     else:
         raise AssertionError(p.shape)
     corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * h

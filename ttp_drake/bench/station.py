@@ -1,0 +1,97 @@
+"""Station real-time factor: default scenario, arm on a scripted path, cameras at decisions."""
+
+from __future__ import annotations
+
+import time
+
+
+def add_arguments(p) -> None:
+    p.add_argument("--scenario", metavar="YAML", help="scenario file (default: diagrams/default.yaml)")
+    p.add_argument("--scenario-name", default="default", metavar="NAME")
+    p.add_argument("--duration", type=float, default=10.0, metavar="S", help="simulated seconds")
+    p.add_argument("--decision-period", type=float, default=1.0, metavar="S",
+                   help="render every camera once per this many simulated seconds")
+
+
+def scripted_path(model, q0):
+    """Waypoints over the counter and the dishwasher front and back, 2 s apart (IK)."""
+    import numpy as np
+    from pydrake.math import RigidTransform
+
+    from ttp_drake.scene import motions
+
+    targets = [(0.30, 0.45, 0.75), (0.55, 0.25, 0.70), (0.45, -0.20, 0.75), (0.30, 0.0, 0.60)]
+    qs, q = [], np.asarray(q0, float)
+    for p in targets:
+        q = motions.solve_ik(model, RigidTransform(motions.R_WG_DOWN_Y, list(p)), q)
+        qs.append(q)
+    return qs
+
+
+def run(args) -> dict:
+    import numpy as np
+    from pydrake.systems.analysis import Simulator
+
+    from ttp_drake.errors import UserError
+    from ttp_drake.scenario import load_scenario
+    from ttp_drake.scene import motions
+    from ttp_drake.station import MakeStation, dish_poses, fix_commands
+
+    if args.duration <= 0 or args.decision_period <= 0:
+        raise UserError("--duration and --decision-period must be > 0")
+    scenario = load_scenario(args.scenario, args.scenario_name)
+    t0 = time.perf_counter()
+    station = MakeStation(scenario)
+    sim = Simulator(station)
+    ctx = sim.get_mutable_context()
+    fix_commands(station, ctx, scenario)
+    sim.Initialize()
+    build_s = time.perf_counter() - t0
+
+    q0 = np.asarray(scenario.panda.q0)
+    qs = scripted_path(motions.arm_model(), q0)
+    waypoints, t = [motions.Waypoint(0.0, q0, 0.08)], 0.0
+    while t < args.duration:
+        for q in qs + [q0]:
+            t += 2.0
+            waypoints.append(motions.Waypoint(t, q, 0.08))
+    cams = [c.name for c in scenario.cameras]
+    # First render (VTK/EGL start-up) is a one-off cost, reported apart.
+    t1 = time.perf_counter()
+    for c in cams:
+        station.GetOutputPort(f"{c}.rgb_image").Eval(ctx)
+        station.GetOutputPort(f"{c}.depth_image").Eval(ctx)
+    first_render_s = time.perf_counter() - t1
+
+    renders = [0]
+    next_decision = [args.decision_period]
+
+    def at_decisions(c):
+        if c.get_time() + 1e-9 >= next_decision[0]:
+            for name in cams:
+                station.GetOutputPort(f"{name}.rgb_image").Eval(c)
+                station.GetOutputPort(f"{name}.depth_image").Eval(c)
+            renders[0] += 1
+            next_decision[0] += args.decision_period
+
+    start = dish_poses(station, ctx)
+    t2 = time.perf_counter()
+    motions.run_waypoints(sim, station, [w for w in waypoints if w.t_s <= args.duration]
+                          + [motions.Waypoint(args.duration, *motions.interpolate(waypoints, args.duration))],
+                          monitor=at_decisions)
+    wall_s = time.perf_counter() - t2
+    sim_s = ctx.get_time()
+    end = dish_poses(station, ctx)
+    drift = max(np.linalg.norm(end[k].translation() - start[k].translation()) for k in start)
+    return {
+        "realtime_factor": sim_s / wall_s,
+        "build_s": build_s,
+        "first_render_s": first_render_s,
+        "simulated_s": sim_s,
+        "wall_s": wall_s,
+        "decisions_rendered": renders[0],
+        "cameras": len(cams),
+        "dishes": len(start),
+        "max_dish_drift_m": float(drift),
+        "time_step_s": scenario.plant.time_step,
+    }
