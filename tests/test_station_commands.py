@@ -1,0 +1,59 @@
+"""`ttp-drake simulate`, `ttp-drake diagram` and `ttp-drake bench station` end to end."""
+
+import json
+import shutil
+
+import pytest
+
+from ttp_drake.cli import main
+
+
+@pytest.mark.slow
+def test_simulate_writes_a_report_and_images(tmp_path, capsys):
+    out = tmp_path / "sim.json"
+    rc = main(["simulate", "--duration", "0.3", "--json", str(out), "--images", str(tmp_path / "img")])
+    assert rc == 0
+    report = json.loads(out.read_text())
+    assert len(report["dishes"]) == 6
+    assert all(d["drift_m"] < 0.002 for d in report["dishes"])
+    assert report["dishwasher_q"] == [0.0, 0.0, 0.0]
+    assert report["hand_width_m"] == pytest.approx(0.08, abs=1e-3)
+    for cam in ("camera0", "camera1", "camera2"):
+        for kind in ("rgb", "depth"):
+            png = (tmp_path / "img" / f"{cam}_{kind}.png").read_bytes()
+            assert png.startswith(b"\x89PNG") and len(png) > 2000
+
+
+@pytest.mark.slow
+def test_simulate_records_meshcat_html(tmp_path):
+    page = tmp_path / "rec.html"
+    assert main(["simulate", "--duration", "0.1", "--record", str(page)]) == 0
+    html = page.read_text()
+    assert "<html" in html.lower() and len(html) > 100_000
+
+
+def test_simulate_bad_scenario_is_one_line_exit_2(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("default:\n  dishes:\n  - category: saucer\n")
+    assert main(["simulate", "--scenario", str(bad), "--duration", "0.1"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1
+    assert str(bad) in err and "dishes[0].category" in err and "saucer" in err
+
+
+@pytest.mark.skipif(shutil.which("dot") is None, reason="graphviz (make setup) not installed")
+def test_diagram_writes_svg(tmp_path):
+    svg = tmp_path / "station.svg"
+    assert main(["diagram", "--out", str(svg)]) == 0
+    text = svg.read_text()
+    assert "<svg" in text and "panda.position" in text and "camera0.depth_image" in text
+
+
+@pytest.mark.slow
+def test_bench_station_reports_realtime_factor(tmp_path):
+    out = tmp_path / "bench.json"
+    assert main(["bench", "station", "--duration", "1.0", "--json", str(out)]) == 0
+    report = json.loads(out.read_text())
+    assert report["realtime_factor"] > 0 and report["build_s"] > 0
+    assert report["decisions_rendered"] == 1 and report["cameras"] == 3
+    assert report["max_dish_drift_m"] < 0.002
