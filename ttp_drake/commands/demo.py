@@ -1,8 +1,19 @@
-"""`ttp-drake demo`: the main job, end to end with what the project has.
+"""`ttp-drake demo`: the main job with the whole diagram the project has today.
 
-The expert demonstrates a preference once (the prompt) in one scene; a policy then loads a
-different scene; the summary shows what went where, the metrics against the expert, and
-where the session files were written.
+The default station (diagrams/default.yaml) settles; its three cameras are fused and
+segmented into instance tokens; the shipped TTP checkpoint (models/ttp), conditioned on the
+default prompt (diagrams/prompt_default.json, one expert demonstration of a preference never
+seen in training), chooses the next action from what the cameras saw. From that perceived
+scene the planner then loads the dishwasher in the task domain, its own actions changing the
+state, and the plan is scored against the expert on the same scene.
+
+The default prompt was made with
+    ttp-drake generate --out out/prompt --preferences diagrams/prompt_preference.yaml \
+        --sessions-per-preference 1 --seed 12 --workers 1
+(seed 12: the first whose scene holds all seven categories).
+
+Not built yet, and said so in the output: executing the plan with the arm (grasp selection,
+pick-and-place, door and rack primitives) in the physics simulation.
 """
 
 from __future__ import annotations
@@ -10,45 +21,129 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from ttp_drake.scene.models import MODELS_DIR
+
+DEFAULT_PROMPT = MODELS_DIR.parent / "diagrams" / "prompt_default.json"
+DEFAULT_CHECKPOINT = MODELS_DIR / "ttp"
+SETTLE_S = 0.5
+
 
 def register(sub) -> None:
-    p = sub.add_parser("demo", help="the main job: load a dishwasher from a one-shot prompt",
+    p = sub.add_parser("demo", help="the main job: cameras -> tokens -> TTP -> a loaded dishwasher plan",
                        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    p.add_argument("--out", default="out/demo", metavar="DIR", help="where files go")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--preference", default=None, metavar="NAME",
-                   help="canonical preference name (default: the first unseen-test preference)")
+    p.add_argument("--scenario", metavar="YAML", help="scenario file (default: diagrams/default.yaml)")
+    p.add_argument("--scenario-name", default="default", metavar="NAME")
+    p.add_argument("--prompt", default=str(DEFAULT_PROMPT), metavar="FILE",
+                   help="the demonstration: a session file or a snapshots file")
+    p.add_argument("--checkpoint", default=str(DEFAULT_CHECKPOINT), metavar="DIR")
+    p.add_argument("--policy", choices=("ttp", "expert"), default="ttp",
+                   help="expert: the scripted upper bound (needs a prompt with a preference)")
+    p.add_argument("--out", default="out/demo", metavar="DIR", help="where the report goes")
     p.set_defaults(run=run)
 
 
 def run(args) -> int:
     import numpy as np
+    from pydrake.systems.analysis import Simulator
 
-    from ttp_drake.task import preferences
-    from ttp_drake.task.generate import make_session
-    from ttp_drake.task.metrics import episode_metrics
-    from ttp_drake.task.rollout import ExpertPolicy, rollout
-    from ttp_drake.task.scenes import random_scene
+    from ttp_drake.errors import UserError
+    from ttp_drake.io import write_json_atomic
+    from ttp_drake.learning.evaluate import rollout_batch
+    from ttp_drake.learning.policy import ExpertPolicy
+    from ttp_drake.perception.demo import load_prompt
+    from ttp_drake.perception.observation import state_from_observation
+    from ttp_drake.planning import MakePlanningDiagram
+    from ttp_drake.scenario import load_scenario
+    from ttp_drake.station import dish_poses, station_dishes
+    from ttp_drake.task import metrics as M
+    from ttp_drake.task.session import record_expert
 
-    out = Path(args.out)
-    pref = preferences.by_name(args.preference) if args.preference else preferences.unseen_test()[0]
-    prompt = make_session(pref, 0, "full", args.seed)
-    prompt_path = prompt.save(out / "prompt.json")
-    rng = np.random.default_rng(args.seed + 1)
-    scene = random_scene(rng, 10)
-    expert = rollout(ExpertPolicy(pref), scene, "full", np.random.default_rng(args.seed))
-    policy_name, policy = "expert", ExpertPolicy(pref)
-    trace = rollout(policy, scene, "full", np.random.default_rng(args.seed))
-    m = episode_metrics(pref, expert, trace)
-    final = trace.final_state
-    print(f"preference  {pref.name}: first {pref.first_rack}; top {list(pref.top)}; "
-          f"bottom {list(pref.bottom)}")
-    print(f"prompt      {len(prompt.steps)} actions in a scene of {len(prompt.initial_state.dishes)} dishes")
-    print(f"situation   {len(scene.dishes)} dishes, loaded by the {policy_name} in "
-          f"{trace.num_actions} actions ({'done' if trace.failure is None else trace.failure})")
-    for where in ("top", "bottom", "sink"):
-        cats = sorted(d.category for d in final.dishes if d.location == where)
-        print(f"  {where:7s} {len(cats):2d}: {', '.join(cats)}")
-    print("metrics     " + ", ".join(f"{k} {v:.3f}" for k, v in m.items()))
-    print(f"files       prompt session: {prompt_path}")
-    return 0 if trace.failure is None else 1
+    prompt = load_prompt(args.prompt)
+    if args.policy == "expert":
+        if prompt.preference is None:
+            raise UserError(f"{args.prompt}: --policy expert needs a prompt that records its preference")
+        policy = ExpertPolicy()
+    else:
+        from ttp_drake.learning.evaluate import LearnedPolicy
+
+        if not (Path(args.checkpoint) / "config.yaml").exists():
+            raise UserError(f"{args.checkpoint}: no checkpoint there (config.yaml missing); "
+                            "train one with `ttp-drake train` or pass --policy expert")
+        policy = LearnedPolicy.load(args.checkpoint)
+    scenario = load_scenario(args.scenario, args.scenario_name)
+
+    print(f"building the diagram: station ({len(scenario.cameras)} cameras) -> perception -> {policy.name}")
+    parts = MakePlanningDiagram(scenario, policy, prompt)
+    diagram = parts.diagram
+    sim = Simulator(diagram)
+    ctx = sim.get_mutable_context()
+    diagram.GetInputPort("timestep").FixValue(ctx, [0])
+    diagram.GetInputPort("panda.position").FixValue(ctx, scenario.panda.q0)
+    diagram.GetInputPort("hand.position").FixValue(ctx, [scenario.panda.hand_width0_m])
+    sim.AdvanceTo(SETTLE_S)
+
+    perceived = diagram.GetOutputPort("observation").Eval(ctx)
+    truth = dish_poses(parts.station, ctx)
+    cats = {d.name: d.category for d in station_dishes(parts.station)}
+    print(f"\nperceived {len(perceived.observation.dishes)} of {len(truth)} dishes "
+          f"({len(perceived.left_out)} left out):")
+    rows = []
+    for od in perceived.observation.dishes:
+        name, X = min(truth.items(), key=lambda kv: np.linalg.norm(kv[1].translation() - od.pose_W[:3]))
+        err = float(np.linalg.norm(X.translation() - od.pose_W[:3]))
+        ok = cats[name] == od.category
+        rows.append({"category": od.category, "p_WO": od.pose_W[:3].round(4).tolist(),
+                     "true_category": cats[name], "position_error_m": err})
+        print(f"  {od.category:12s} at ({od.pose_W[0]:+.3f}, {od.pose_W[1]:+.3f}, {od.pose_W[2]:+.3f}) "
+              f"{'ok' if ok else 'WRONG: ' + cats[name]}, {1000 * err:.1f} mm from the truth")
+    for det, why in perceived.left_out:
+        print(f"  left out: {det.category} ({why})")
+
+    decision = diagram.GetOutputPort("decision").Eval(ctx)
+    top = [i for i in np.argsort(decision.pick_probs)[::-1][:3] if decision.pick_probs[i] > 0]
+    described = [_describe(decision.pick.refs[i], perceived) for i in top]
+    print(f"\nfirst decision: {decision.action}   (p = "
+          + ", ".join(f"{d} {decision.pick_probs[i]:.2f}" for d, i in zip(described, top)) + ")")
+
+    state = state_from_observation(perceived)
+    (result,) = rollout_batch(policy, [prompt], [state], "full", [0])
+    print(f"\nplan from the perceived scene: {result.trace.num_actions} actions, "
+          f"{'complete' if result.trace.failure is None else 'FAILED: ' + result.trace.failure}")
+    for t, a in enumerate(result.actions):
+        print(f"  {t + 1:2d}. {_action_text(a, state)}")
+    final = result.trace.final_state
+    for where, label in (("top", "top rack"), ("bottom", "bottom rack"), ("sink", "sink")):
+        c = sorted(d.category for d in final.dishes if d.location == where)
+        print(f"  {label + ':':12s} {', '.join(c) or '-'}")
+    metrics = {}
+    if prompt.preference is not None:
+        expert = record_expert(state, prompt.preference, "full", np.random.default_rng(0))
+        et = M.Trace([M.action_symbol(s.state, s.action) for s in expert.steps], expert.final_state)
+        metrics = M.episode_metrics(prompt.preference, et, result.trace)
+        print("against the expert on the same scene: "
+              + ", ".join(f"{k} {v:.3f}" for k, v in metrics.items()))
+    print("\nnot built yet: executing the plan with the arm in the physics simulation "
+          "(grasp selection, pick-and-place, door and rack primitives)")
+    report = {"policy": policy.name, "prompt": str(args.prompt), "perceived": rows,
+              "left_out": [why for _, why in perceived.left_out],
+              "first_decision": str(decision.action),
+              "plan": [str(a) for a in result.actions], "failure": result.trace.failure, **metrics}
+    path = write_json_atomic(Path(args.out) / "report.json", report)
+    print(f"report: {path}")
+    return 0 if result.trace.failure is None else 1
+
+
+def _describe(ref, perceived) -> str:
+    if isinstance(ref, str):
+        return ref if ref == "door" else f"{ref} rack"
+    for od in perceived.observation.dishes:
+        if od.ref == ref:
+            return od.category
+    return str(ref)
+
+
+def _action_text(a, state) -> str:
+    if a.kind == "toggle":
+        return f"toggle the {a.target}" + (" rack" if a.target != "door" else "")
+    cat = state.dish(int(a.target)).category
+    return f"{cat} -> {a.rack} rack (candidate {a.candidate})" if a.kind == "place" else f"{cat} -> sink"

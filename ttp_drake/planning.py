@@ -1,0 +1,47 @@
+"""MakePlanningDiagram: the station's cameras -> perception -> the TTP planner's decision.
+
+The perception-to-decision half of the architecture's diagram (section 1): station (sim or,
+later, hardware) -> PointCloudFusion -> ObjectSegmenter -> Tokenizer -> TtpPlanner. The
+planner's ``decision`` output and the decision ``timestep`` input are exported. Executing a
+decision with the arm (grasp selection, pick-and-place and dishwasher primitives) is the
+next layer and is not part of this diagram yet.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from pydrake.systems.framework import Diagram, DiagramBuilder
+
+from ttp_drake.learning.policy import Policy, Prompt
+from ttp_drake.scenario import Scenario
+from ttp_drake.station import MakeStation
+from ttp_drake.systems.perception import PerceptionSystems, add_perception
+from ttp_drake.systems.ttp_planner import TtpPlanner
+
+
+@dataclass
+class PlanningDiagram:
+    diagram: Diagram
+    station: Diagram
+    perception: PerceptionSystems
+    planner: TtpPlanner
+
+
+def MakePlanningDiagram(scenario: Scenario, policy: Policy, prompt: Prompt, meshcat=None) -> PlanningDiagram:
+    builder = DiagramBuilder()
+    station = builder.AddNamedSystem("station", MakeStation(scenario, meshcat))
+    perception = add_perception(builder, station, scenario.cameras)
+    planner = builder.AddSystem(TtpPlanner(policy, prompt))
+    builder.Connect(perception.tokenizer.GetOutputPort("observation"), planner.GetInputPort("observation"))
+    # One exported input feeds both: the tokens' timestep is the decision's index.
+    timestep = builder.ExportInput(planner.GetInputPort("timestep"), "timestep")
+    builder.ConnectInput(timestep, perception.tokenizer.GetInputPort("timestep"))
+    for name in ("panda.position", "hand.position"):
+        builder.ExportInput(station.GetInputPort(name), name)
+    builder.ExportOutput(planner.GetOutputPort("decision"), "decision")
+    builder.ExportOutput(perception.tokenizer.GetOutputPort("observation"), "observation")
+    builder.ExportOutput(station.GetOutputPort("body_poses"), "body_poses")
+    diagram = builder.Build()
+    diagram.set_name("ttp_planning")
+    return PlanningDiagram(diagram, station, perception, planner)

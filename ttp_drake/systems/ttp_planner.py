@@ -1,0 +1,62 @@
+"""TtpPlanner: what perception saw + the prompt -> the planner's next decision."""
+
+from __future__ import annotations
+
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import LeafSystem
+
+from ttp_drake.learning.policy import Decision, History, Policy, Prompt
+from ttp_drake.perception.observation import Perceived, state_from_observation
+from ttp_drake.task.state import Action
+from ttp_drake.task.tokens import Tokens
+
+
+def decide(policy: Policy, prompt: Prompt, perceived: Perceived, timestep: int) -> Decision:
+    """The policy's decision in the perceived scene: the placement rules run on the state
+    rebuilt from perception, never on the simulator's ground truth."""
+    state = state_from_observation(perceived)
+    (decision,) = policy.act([prompt], [History(state, timestep)])
+    return decision
+
+
+def _no_decision() -> Decision:
+    t = Tokens.build([], 0)
+    return Decision(Action("toggle", "door"), t, 0, t.pickable.astype(float))
+
+
+class TtpPlanner(LeafSystem):
+    """Chooses the next action from the Tokenizer's observation, conditioned on one prompt.
+
+    ``observation`` is the Tokenizer's output of that name (a `Perceived`); ``timestep`` is
+    the decision's index in the episode. The decision (action, chosen tokens and their
+    probabilities) is computed only when ``decision`` is evaluated, and cached until an input
+    changes, so the network runs once per decision, not per physics step.
+
+    .. pydrake_system::
+
+        name: TtpPlanner
+        input_ports:
+        - observation
+        - timestep
+        output_ports:
+        - decision
+    """
+
+    def __init__(self, policy: Policy, prompt: Prompt):
+        LeafSystem.__init__(self)
+        self.set_name("TtpPlanner")
+        self._policy, self._prompt = policy, prompt
+        self._observation = self.DeclareAbstractInputPort(
+            "observation", AbstractValue.Make(Perceived(None, [])))
+        self._timestep = self.DeclareVectorInputPort("timestep", 1)
+        self.DeclareAbstractOutputPort(
+            "decision", lambda: AbstractValue.Make(_no_decision()), self._calc_decision,
+            prerequisites_of_calc={self._observation.ticket(), self._timestep.ticket()})
+
+    @property
+    def prompt(self) -> Prompt:
+        return self._prompt
+
+    def _calc_decision(self, context, output) -> None:
+        t = int(self._timestep.Eval(context)[0])
+        output.set_value(decide(self._policy, self._prompt, self._observation.Eval(context), t))
