@@ -32,18 +32,30 @@ def test_split_oversized_cuts_touching_same_colour_dishes():
     ring = lambda cx: np.stack([cx + 0.05 * np.cos(t), 0.05 * np.sin(t)], 1)  # noqa: E731
     t = np.linspace(0, 2 * np.pi, 200, endpoint=False)
     xy = np.vstack([ring(0.0), ring(0.1), ring(0.2)])  # three glasses in a row, touching
-    parts = seg.split_oversized(xy, CATEGORY_NAMES.index("glass"), in_rack=False, slack=1.25)
+    parts = seg.split_oversized(xy, CATEGORY_NAMES.index("glass"), in_rack=False, slack_m=0.03)
     centres = sorted(round(float(xy[p, 0].mean()), 2) for p in parts)
     assert len(parts) == 3 and centres == [0.0, 0.1, 0.2]
-    assert len(seg.split_oversized(ring(0.0), CATEGORY_NAMES.index("glass"), False, 1.25)) == 1
+    assert len(seg.split_oversized(ring(0.0), CATEGORY_NAMES.index("glass"), False, 0.03)) == 1
 
 
-def test_merge_nested_joins_a_floor_to_its_wall():
+def test_split_two_trays_side_by_side_across_their_short_axis():
+    tray = plane_points((-0.101, 0.101), (-0.138, 0.138), 0, 0.005)[:, :2]
+    xy = np.vstack([tray, tray + [0.203, 0.0]])  # 0.405 x 0.276: the long side is across
+    parts = seg.split_oversized(xy, CATEGORY_NAMES.index("tray"), False, 0.03)
+    assert len(parts) == 2 and all(abs(np.ptp(xy[p, 0]) - 0.2) < 0.01 for p in parts)
+
+
+def test_merge_fragments_joins_a_floor_to_its_wall_and_a_handle_to_its_cup():
     t = np.linspace(0, 2 * np.pi, 100, endpoint=False)
     wall = np.stack([0.08 * np.cos(t), 0.08 * np.sin(t)], 1)
     floor = plane_points((-0.04, 0.04), (-0.04, 0.04), 0, 0.005)[:, :2]
     other = wall + [0.3, 0]
-    groups = seg.merge_nested([floor, wall, other])
+    groups = seg.merge_fragments([floor, wall, other], CATEGORY_NAMES.index("small_bowl"), False)
+    assert sorted(sorted(g) for g in groups) == [[0, 1], [2]]
+    body = np.stack([0.054 * np.cos(t), 0.054 * np.sin(t)], 1)
+    handle = plane_points((0.07, 0.096), (-0.006, 0.006), 0, 0.003)[:, :2]
+    neighbour = body + [0.0, 0.109]  # another cup touching: two cups do not fit one
+    groups = seg.merge_fragments([body, handle, neighbour], CATEGORY_NAMES.index("cup"), False)
     assert sorted(sorted(g) for g in groups) == [[0, 1], [2]]
 
 
@@ -64,3 +76,14 @@ def test_segment_finds_every_dish_of_a_scene():
     out = seg.segment(cloud.xyz, cloud.rgb, cloud.area, work_areas(), WORK_AREA_NAMES, colour_labels)
     assert sorted(CATEGORY_NAMES[c.label] for c in out.clusters) == ["big_bowl", "glass", "glass", "small_bowl"]
     assert {p.area: p.normal is not None for p in out.planes} == dict.fromkeys(WORK_AREA_NAMES, True)
+
+
+def test_min_area_rect_of_a_turned_unevenly_sampled_rectangle():
+    rng = np.random.default_rng(0)
+    pts = rng.uniform([-0.138, -0.101], [0.138, 0.101], (3000, 2))
+    pts = np.vstack([pts, pts[pts[:, 0] > 0.1].repeat(5, axis=0)])  # one end seen much more
+    a = 0.5
+    R = np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
+    rect_R, ext = seg.min_area_rect(pts @ R.T)
+    assert np.allclose(ext, [0.276, 0.202], atol=0.003)
+    assert abs(abs(rect_R[:, 0] @ R[:, 0]) - 1) < 1e-3  # long axis found

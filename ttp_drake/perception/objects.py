@@ -15,7 +15,8 @@ Orientation, where the category needs one (the rest are round: identity):
 - cup: the handle is the part of the cup farthest from its centroid, so the yaw is the
   direction from the centroid to the mean of the farthest 5 % of its points (the cup's
   body frame has the handle on +x);
-- tray: the principal axes of its footprint (the long side is the body's y axis), a yaw
+- tray: the long axis of the smallest rectangle around its footprint (the long side is the
+  body's y axis), a yaw
   known up to a half turn, which a tray's symmetry makes irrelevant;
 - plates and trays in a rack stand on edge: the rack's on-edge orientation.
 """
@@ -34,7 +35,7 @@ from ttp_drake.perception.segmentation import (
     Rejected,
     SegmentationConfig,
     extent_along_axes,
-    principal_axes_xy,
+    min_area_rect,
     segment,
 )
 from ttp_drake.task.categories import CATEGORY_NAMES
@@ -82,7 +83,7 @@ def estimate_yaw(category: str, xy: np.ndarray) -> float:
         d = far.mean(axis=0) - c
         return float(math.atan2(d[1], d[0]))
     if category == "tray" and len(xy) >= 10:
-        major = principal_axes_xy(xy)[:, 0]
+        major = min_area_rect(xy)[0][:, 0]
         # The tray's long side is its body y axis: yaw turns body y onto the major axis.
         yaw = math.atan2(major[1], major[0]) - math.pi / 2
         return float((yaw + math.pi / 2) % math.pi - math.pi / 2)

@@ -9,8 +9,10 @@
 - Clustering: DBSCAN (open3d `cluster_dbscan`) on the remaining points of each colour label
   separately, so two touching dishes of different colours come out as two clusters.
   Neutral (furniture) points are not clustered.
-- Splitting: a cluster longer than its category allows (same-colour dishes touching) is cut
-  in two along its principal axis by 2-means, recursively.
+- Merging: parts of one colour close together that still fit one dish are one dish (a bowl's
+  floor seen apart from its wall, a cup's handle apart from its body).
+- Splitting: a cluster larger than its category allows (same-colour dishes touching) is cut
+  into the grid of equal cells that best matches the category's footprint.
 - Filtering: a cluster with too few points or larger than any dish is rejected, with the
   reason.
 """
@@ -33,10 +35,10 @@ class SegmentationConfig:
     max_offset_m: float = 0.02
     dbscan_eps_m: float = 0.012
     dbscan_min_points: int = 6
-    min_points: int = 25
+    min_points: int = 60  # a dish at 4 mm voxels has hundreds; fewer is a stray fragment
     max_extent_m: float = 0.30  # a piece longer than any dish (a big plate is 0.262 m)
     max_group_m: float = 0.80  # a cluster longer than three big plates is not dishes
-    split_slack: float = 1.25  # split when longer than this times the category's length
+    split_slack_m: float = 0.03  # split when longer than the category's footprint plus this
     seed: int = 0
 
 
@@ -118,14 +120,31 @@ def dbscan(xyz: np.ndarray, eps_m: float, min_points: int) -> np.ndarray:
                       dtype=np.int64)
 
 
-def principal_axes_xy(xy: np.ndarray) -> np.ndarray:
-    """2x2 rotation whose columns are the major and minor axes of points (N, 2)."""
+def min_area_rect(xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The smallest-area rectangle around points (N, 2) (rotating calipers over the convex
+    hull's edges): (R 2x2, columns its long and short axes; extents (2,), long then short).
+    Unlike principal axes, it does not turn when one side of a dish is seen more than another."""
+    from scipy.spatial import ConvexHull, QhullError
+
     xy = np.asarray(xy, dtype=float)
     if len(xy) < 3:
-        return np.eye(2)
-    w, v = np.linalg.eigh(np.cov((xy - xy.mean(axis=0)).T))
-    major = v[:, np.argmax(w)]
-    return np.array([[major[0], -major[1]], [major[1], major[0]]])
+        return np.eye(2), np.ptp(xy, axis=0) if len(xy) else np.zeros(2)
+    try:
+        hull = xy[ConvexHull(xy).vertices]
+    except QhullError:  # collinear points
+        hull = xy
+    edges = np.diff(np.vstack([hull, hull[:1]]), axis=0)
+    angles = np.unique(np.mod(np.arctan2(edges[:, 1], edges[:, 0]), np.pi / 2))
+    c, s_ = np.cos(angles), np.sin(angles)
+    u = hull @ np.stack([c, s_])  # (H, A): coordinates along each candidate axis
+    v = hull @ np.stack([-s_, c])
+    eu, ev = np.ptp(u, axis=0), np.ptp(v, axis=0)
+    k = int(np.argmin(eu * ev))
+    R = np.array([[c[k], -s_[k]], [s_[k], c[k]]])
+    if ev[k] > eu[k]:
+        R = R[:, ::-1] * np.array([1.0, -1.0])  # long axis first, still a rotation
+        return R, np.array([ev[k], eu[k]])
+    return R, np.array([eu[k], ev[k]])
 
 
 def extent_along_axes(xy: np.ndarray, R: np.ndarray, q: float = 1.0) -> np.ndarray:
@@ -137,12 +156,12 @@ def extent_along_axes(xy: np.ndarray, R: np.ndarray, q: float = 1.0) -> np.ndarr
 
 
 def grid_partition(xy: np.ndarray, n_long: int, n_wide: int) -> np.ndarray:
-    """Labels (N,) cutting points (N, 2) into n_long x n_wide equal cells of their extent
-    along the principal axes: same-category dishes touching in a row (or a block) have equal
+    """Labels (N,) cutting points (N, 2) into n_long x n_wide equal cells of their smallest
+    bounding rectangle: same-category dishes touching in a row (or a block) have equal
     footprints, so equal cells put one dish in each (k-means on rings would not: a ring is not
     a blob, and its centre drifts towards the neighbours)."""
     xy = np.asarray(xy, dtype=float)
-    local = (xy - xy.mean(axis=0)) @ principal_axes_xy(xy)
+    local = (xy - xy.mean(axis=0)) @ min_area_rect(xy)[0]
     lo, hi = local.min(axis=0), local.max(axis=0)
     span = np.maximum(hi - lo, 1e-9)
     i = np.clip(((local[:, 0] - lo[0]) / span[0] * n_long).astype(int), 0, n_long - 1)
@@ -157,42 +176,58 @@ def _footprint_m(label: int, in_rack: bool) -> tuple[float, float]:
     return float(e[0]), float(e[1])
 
 
-def split_oversized(xy: np.ndarray, label: int, in_rack: bool, slack: float) -> list[np.ndarray]:
-    """Index arrays of the pieces of a cluster: one when it fits its category's footprint,
-    else cut into as many equal cells as dishes the extents hold (same-colour dishes touching)."""
+def split_oversized(xy: np.ndarray, label: int, in_rack: bool, slack_m: float) -> list[np.ndarray]:
+    """Index arrays of the pieces of a cluster: one when it fits its category's footprint
+    (plus `slack_m`), else cut into the grid of equal cells whose size best matches the
+    footprint, in either orientation (same-colour dishes touching in a row or a block)."""
     idx = np.arange(len(xy))
     if len(xy) < 8:
         return [idx]
-    length, width = extent_along_axes(xy, principal_axes_xy(xy), q=1.0)
+    length, width = min_area_rect(xy)[1]
     L, W = _footprint_m(label, in_rack)
-    if length <= slack * L and width <= slack * max(W, 0.5 * L):
+    if length <= L + slack_m and width <= max(W, 0.5 * L) + slack_m:
         return [idx]
-    n_long = max(1, int(round(length / L)))
-    n_wide = max(1, int(round(width / W))) if width > slack * W else 1
+    best = None
+    for a, b in ((L, W), (W, L)):
+        n_a = max(1, int(round(length / a)))
+        n_b = max(1, int(round(width / b)))
+        cost = abs(length / n_a - a) + abs(width / n_b - b)
+        if best is None or cost < best[0]:
+            best = (cost, n_a, n_b)
+    _, n_long, n_wide = best
     if n_long * n_wide == 1:
-        n_long = 2
+        return [idx]
     labels = grid_partition(xy, n_long, n_wide)
     return [idx[labels == k] for k in range(n_long * n_wide) if np.any(labels == k)]
 
 
-def merge_nested(xy_parts: list[np.ndarray], margin_m: float = 0.01) -> list[list[int]]:
-    """Groups of parts (each (N_i, 2) points) to merge: a part whose bounding box lies inside
-    another's (plus a margin) belongs to it (a bowl's floor seen apart from its wall)."""
-    boxes = [(p.min(axis=0), p.max(axis=0)) for p in xy_parts]
-    order = sorted(range(len(xy_parts)), key=lambda i: -np.prod(boxes[i][1] - boxes[i][0]))
-    owner: dict[int, int] = {}
-    for rank, i in enumerate(order):
-        for j in order[:rank]:
-            if j in owner:
-                continue
-            lo, hi = boxes[j]
-            if np.all(boxes[i][0] >= lo - margin_m) and np.all(boxes[i][1] <= hi + margin_m):
-                owner[i] = j
-                break
-    groups: dict[int, list[int]] = {}
+def merge_fragments(xy_parts: list[np.ndarray], label: int, in_rack: bool, gap_m: float = 0.03,
+                    slack_m: float = 0.02) -> list[list[int]]:
+    """Groups of parts (each (N_i, 2) points) of one colour to merge: a part joins a larger one
+    when their boxes are within `gap_m` of each other and together they still fit one dish
+    of the category (a bowl's floor seen apart from its wall, a cup's handle seen apart from
+    its body). Two dishes touching do not fit one dish, so they stay apart."""
+    L, W = _footprint_m(label, in_rack)
+    boxes = [[p.min(axis=0), p.max(axis=0)] for p in xy_parts]
+    order = sorted(range(len(xy_parts)), key=lambda i: -len(xy_parts[i]))
+    groups: list[list[int]] = []
+    gboxes: list[list[np.ndarray]] = []
     for i in order:
-        groups.setdefault(owner.get(i, i), []).append(i)
-    return list(groups.values())
+        lo, hi = boxes[i]
+        for g, (glo, ghi) in enumerate(gboxes):
+            gap = np.maximum(np.maximum(glo - hi, lo - ghi), 0.0)
+            if np.linalg.norm(gap) > gap_m:
+                continue
+            pts = np.vstack([xy_parts[k] for k in groups[g]] + [xy_parts[i]])
+            length, width = min_area_rect(pts)[1]
+            if length <= L + slack_m and width <= W + slack_m:
+                groups[g].append(i)
+                gboxes[g] = [np.minimum(glo, lo), np.maximum(ghi, hi)]
+                break
+        else:
+            groups.append([i])
+            gboxes.append([lo, hi])
+    return groups
 
 
 def _not_taller_than(label: int, in_rack: bool, z: np.ndarray, support_z_m: float) -> bool:
@@ -226,22 +261,23 @@ def segment(xyz: np.ndarray, rgb: np.ndarray, area_index: np.ndarray,
             pts = sel[labels == lab]
             db = dbscan(xyz[pts], cfg.dbscan_eps_m, cfg.dbscan_min_points)
             parts = [pts[db == k] for k in range(int(db.max(initial=-1)) + 1)]
-            groups = merge_nested([xyz[p, :2] for p in parts]) if lab != UNKNOWN else [[i] for i in range(len(parts))]
+            groups = (merge_fragments([xyz[p, :2] for p in parts], int(lab), in_rack) if lab != UNKNOWN
+                      else [[i] for i in range(len(parts))])
             for group in groups:
                 members = np.concatenate([parts[i] for i in group])
                 xy = xyz[members, :2]
-                length = float(extent_along_axes(xy, principal_axes_xy(xy), q=0.0)[0]) if len(members) > 1 else 0.0
+                length = float(min_area_rect(xy)[1][0])
                 if length > cfg.max_group_m:
                     out.rejected.append(Rejected(name, len(members), length,
                                                  f"too large ({length:.3f} m > {cfg.max_group_m} m)"))
                     continue
                 pieces = [np.arange(len(members))]
                 if lab == UNKNOWN or _not_taller_than(int(lab), in_rack, xyz[members, 2], z0):
-                    pieces = split_oversized(xyz[members, :2], int(lab), in_rack, cfg.split_slack)
+                    pieces = split_oversized(xyz[members, :2], int(lab), in_rack, cfg.split_slack_m)
                 for piece in pieces:
                     idx = members[piece]
                     xy = xyz[idx, :2]
-                    ext = float(extent_along_axes(xy, principal_axes_xy(xy), q=0.0).max()) if len(idx) > 1 else 0.0
+                    ext = float(min_area_rect(xy)[1][0])
                     if len(idx) < cfg.min_points:
                         out.rejected.append(Rejected(name, len(idx), ext,
                                                      f"too few points ({len(idx)} < {cfg.min_points})"))
