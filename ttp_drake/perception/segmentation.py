@@ -31,6 +31,7 @@ from ttp_drake.task.categories import CATEGORY_NAMES
 class SegmentationConfig:
     plane_threshold_m: float = 0.004
     plane_iterations: int = 200
+    plane_max_voters: int = 5000
     max_tilt_deg: float = 8.0
     max_offset_m: float = 0.02
     dbscan_eps_m: float = 0.012
@@ -97,7 +98,11 @@ def fit_support_plane(xyz: np.ndarray, known_z_m: float, cfg: SegmentationConfig
         # Only points near the known height vote, so a dish's flat base cannot win.
         near = np.abs(xyz[:, 2] - known_z_m) <= cfg.max_offset_m
         if near.sum() >= 50:
-            (a, b, c, d), _inl = _o3d_cloud(xyz[near]).segment_plane(
+            voters = xyz[near]
+            if len(voters) > cfg.plane_max_voters:  # a plane needs few points; RANSAC time grows with them
+                rng = np.random.default_rng(cfg.seed)
+                voters = voters[rng.choice(len(voters), cfg.plane_max_voters, replace=False)]
+            (a, b, c, d), _inl = _o3d_cloud(voters).segment_plane(
                 cfg.plane_threshold_m, 3, cfg.plane_iterations)
             scale = np.linalg.norm([a, b, c])
             n, d = np.array([a, b, c]) / scale, d / scale
