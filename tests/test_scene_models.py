@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.parsing import Parser
-from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.plant import DiscreteContactApproximation, MultibodyPlant
 
 from ttp_drake.scene import panda
 from ttp_drake.scene.dishes import dish_parts
@@ -137,3 +137,12 @@ def test_dishwasher_joints_follow_the_layout():
     door.set_angle(ctx, layout.DISHWASHER.door_open_rad)
     R = plant.GetBodyByName("door", dw).EvalPoseInWorld(ctx).rotation().matrix()
     assert np.allclose(R[:, 0], [0, 0, 1], atol=1e-9) and math.isclose(R[2, 2], 0, abs_tol=1e-9)
+
+
+def test_fingers_are_coupled_like_the_real_hand():
+    plant = MultibodyPlant(0.001)
+    plant.set_discrete_contact_approximation(DiscreteContactApproximation.kLagged)
+    (hand,) = Parser(plant).AddModels(str(MODELS_DIR / "panda/panda_hand.sdf"))
+    plant.Finalize()
+    assert plant.num_actuators() == 1, "one motor drives both fingers"
+    assert plant.num_constraints() == 1, "the right finger mimics the left (coupler)"

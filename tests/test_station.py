@@ -224,9 +224,9 @@ def test_hand_pushes_a_rack_in_up_to_its_limit():
     q0 = np.array(s.panda.q0)
     z = layout.rack("top").floor_z_m + 0.03  # fingertips on the rack's front wall
     qa = motions.solve_ik(m, RigidTransform(R_WG_FORWARD, [0.45, 0, z]), q0)
-    # Far enough to push the rack 2 cm past fully in: its joint limit must stop it.
+    # Fingertips 1.6 cm past the front wall pushed fully in: the joint limit must stop it.
     front_in = layout.rack("top").center_in_x_m - layout.rack("top").inner_size_m[0] / 2
-    qb = motions.solve_ik(m, RigidTransform(R_WG_FORWARD, [front_in + 0.01, 0, z]), qa)
+    qb = motions.solve_ik(m, RigidTransform(R_WG_FORWARD, [front_in, 0, z]), qa)
     seen = []
     motions.run_waypoints(
         sim, station, [W(0, q0, 0.08), W(0.5, q0, 0.0), W(2.0, qa, 0.0), W(4.0, qb, 0.0),
@@ -332,3 +332,31 @@ def test_meshcat_recording_renders_in_headless_chromium(tmp_path):
     red, img = _red_pixels(shot)
     assert img.std() > 0.05, "the screenshot is blank"
     assert red > 30, "the red cup is not in the picture"
+
+
+@pytest.mark.slow
+def test_hand_pulls_the_top_rack_out_by_its_handle():
+    """Fingers closing vertically on the handle bar, the hand pulls straight back 40 cm."""
+    from ttp_drake.scene.dishwasher import HANDLE_GAP_M, RACK_WIRE_M
+
+    s = Scenario(dishwasher=DishwasherInit(door_rad=layout.DISHWASHER.door_open_rad))
+    station, sim, ctx = _sim(s)
+    m = motions.arm_model()
+    r = layout.rack("top")
+    bar = np.array([r.center_in_x_m - r.inner_size_m[0] / 2 - RACK_WIRE_M / 2, 0.0,
+                    r.floor_z_m + r.wall_height_m + HANDLE_GAP_M])
+    R = RotationMatrix(np.array([[0, 0, 1.0], [1.0, 0, 0], [0, 1.0, 0]]))  # forward, close along z
+    grip = bar + [0.015, 0, 0]  # the bar in the middle of the pads
+    q0 = np.array(s.panda.q0)
+    qa = motions.solve_ik(m, RigidTransform(R, grip - [0.10, 0, 0]), q0)
+    qb = motions.solve_ik(m, RigidTransform(R, grip), qa)
+    pull = motions.straight_line(m, RigidTransform(R, grip), RigidTransform(R, grip - [0.40, 0, 0]),
+                                 qb, 3.8, 5.8, 0.0)
+    motions.run_waypoints(sim, station, [W(0, q0, 0.08), W(0.5, q0, 0.03), W(2.0, qa, 0.03),
+                                         W(3.0, qb, 0.03), W(3.5, qb, 0.0), W(3.8, qb, 0.0)]
+                          + pull[1:] + [W(6.1, pull[-1].q, 0.0)])
+    q = station.GetOutputPort("dishwasher.state").Eval(ctx)[:3]
+    width = station.GetOutputPort("hand.state").Eval(ctx)[0]
+    assert 0.33 < q[1] <= r.travel_m + 1e-3, f"the top rack came out {q[1]:.3f} m"
+    assert q[2] == pytest.approx(0.0, abs=1e-6)
+    assert 0.008 < width < 0.014, "still holding the 12 mm bar"

@@ -62,8 +62,8 @@ class PandaSettings:
     q0: list[float] = field(default_factory=lambda: list(panda.HOME_Q))
     hand_width0_m: float = 0.08
     hand_force_N: float = 40.0  # squeeze limit of each finger (the real hand: up to 70 N)
-    kp: list[float] = field(default_factory=lambda: [800.0, 800.0, 600.0, 600.0, 250.0, 150.0, 50.0])
-    kd: list[float] = field(default_factory=lambda: [80.0, 80.0, 60.0, 60.0, 20.0, 15.0, 5.0])
+    kp: list[float] = field(default_factory=lambda: [2000.0, 2000.0, 2000.0, 2000.0, 1000.0, 1000.0, 500.0])
+    kd: list[float] = field(default_factory=lambda: [120.0, 120.0, 100.0, 100.0, 40.0, 30.0, 15.0])
 
 
 @dataclass

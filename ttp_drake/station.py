@@ -9,9 +9,10 @@ the SAP solver) towards the desired state on the plant's per-instance input port
 - arm: `panda.position` (7 joint targets) -> a discrete derivative adds target velocities.
   As on the real Franka, whose controller compensates the links' weight, the arm's and hand's
   own gravity is not simulated; the weight of a held dish is (the PD carries it).
-- hand: `hand.position` (width, m) -> each finger's target is half of it, at effort limit
-  `hand_force_N`. Commanding a width below the object's drives the fingers past it, so the
-  effort limit, not the position error, sets the squeeze (facts section 6).
+- hand: `hand.position` (width, m) -> the fingers (coupled, as in the real hand) target half
+  of it each, each pad squeezing with at most `hand_force_N`. Commanding a width below the
+  object's drives the fingers past it, so the effort limit, not the position error, sets the
+  squeeze (facts section 6).
 - the dishwasher's door and racks are spring-balanced and damped (no gravity on them; they stay
   where they are pushed); their joint limits are the layout's.
 
@@ -63,8 +64,8 @@ from ttp_drake.scene import panda
 from ttp_drake.scene.models import model_path
 from ttp_drake.task import layout
 
-HAND_KP = 2.0e4  # N/m: any gap of more than hand_force_N / HAND_KP (2 mm) squeezes at the limit
-HAND_KD = 100.0  # N s/m
+HAND_KP = 4.0e4  # N/m: a finger 2 mm or more short of its target squeezes at the force limit
+HAND_KD = 200.0  # N s/m
 DISH_PREFIX = "dish"
 
 
@@ -123,10 +124,11 @@ def AddStationModels(plant: MultibodyPlant, scenario: Scenario) -> list[DishInfo
     for j in range(7):
         act = plant.GetJointActuatorByName(f"panda_joint{j + 1}", arm)
         act.set_controller_gains(PdControllerGains(p=p.kp[j], d=p.kd[j]))
-    for name in ("panda_left_finger_joint", "panda_right_finger_joint"):
-        act = plant.GetJointActuatorByName(name, hand)
-        act.set_controller_gains(PdControllerGains(p=HAND_KP, d=HAND_KD))
-        act.set_effort_limit(p.hand_force_N)
+    # One actuated finger; the other mimics it (models/panda/panda_hand.sdf). Each pad squeezes
+    # with half the actuator's force.
+    act = plant.GetJointActuatorByName("panda_left_finger_joint", hand)
+    act.set_controller_gains(PdControllerGains(p=HAND_KP, d=HAND_KD))
+    act.set_effort_limit(2.0 * p.hand_force_N)
     for j in range(7):
         plant.GetJointByName(f"panda_joint{j + 1}", arm).set_default_angle(p.q0[j])
     for name in ("panda_left_finger_joint", "panda_right_finger_joint"):
@@ -194,7 +196,7 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     builder.ExportOutput(arm_state, "panda.state_estimated")
 
     width_to_fingers = builder.AddNamedSystem(
-        "hand.command", MatrixGain(np.array([[0.5], [0.5], [0.0], [0.0]]))
+        "hand.command", MatrixGain(np.array([[0.5], [0.0]]))
     )
     builder.Connect(width_to_fingers.get_output_port(), plant.get_desired_state_input_port(hand))
     builder.ExportInput(width_to_fingers.get_input_port(), "hand.position")

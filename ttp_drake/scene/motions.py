@@ -89,11 +89,13 @@ def solve_ik(model: ArmModel, X_WG: RigidTransform, q_seed, pos_tol_m: float = 1
 
 @dataclass
 class Waypoint:
-    """Arm joints q (7,) and hand width reached at time t_s (linear in between)."""
+    """Arm joints q (7,) and hand width reached at time t_s. The segment ending here is a
+    smoothstep (rest to rest) when `smooth`, else linear (dense paths carry their own timing)."""
 
     t_s: float
     q: np.ndarray
     width_m: float
+    smooth: bool = True
 
 
 def interpolate(waypoints: list[Waypoint], t: float) -> tuple[np.ndarray, float]:
@@ -102,7 +104,8 @@ def interpolate(waypoints: list[Waypoint], t: float) -> tuple[np.ndarray, float]
     for a, b in zip(waypoints, waypoints[1:]):
         if t <= b.t_s:
             s = (t - a.t_s) / (b.t_s - a.t_s)
-            s = 3 * s**2 - 2 * s**3  # smooth start and stop
+            if b.smooth:
+                s = 3 * s**2 - 2 * s**3  # smooth start and stop
             return a.q + s * (b.q - a.q), a.width_m + s * (b.width_m - a.width_m)
     return waypoints[-1].q, waypoints[-1].width_m
 
@@ -123,3 +126,25 @@ def run_waypoints(simulator, station, waypoints: list[Waypoint], dt_s: float = 0
         simulator.AdvanceTo(ctx.get_time() + dt_s)
         if monitor is not None:
             monitor(ctx)
+
+
+def straight_line(model: ArmModel, X_start: RigidTransform, X_end: RigidTransform, q_seed,
+                  t_start: float, t_end: float, width_m: float, step_m: float = 0.02
+                  ) -> list[Waypoint]:
+    """Waypoints moving the TCP on a straight line (fixed orientation of X_end) every step_m,
+    with a smooth time law over [t_start, t_end]: each IK is seeded by the previous one."""
+    p0, p1 = X_start.translation(), X_end.translation()
+    n = max(1, int(np.ceil(np.linalg.norm(p1 - p0) / step_m)))
+    out, q = [], np.asarray(q_seed, float)
+    for i in range(n + 1):
+        s = i / n
+        q = solve_ik(model, RigidTransform(X_end.rotation(), p0 + s * (p1 - p0)), q)
+        # Invert the smoothstep so the path is followed with the smooth time law overall.
+        out.append(Waypoint(t_start + _smooth_time(s) * (t_end - t_start), q, width_m,
+                            smooth=False))
+    return out
+
+
+def _smooth_time(s: float) -> float:
+    """u in [0, 1] with 3u^2 - 2u^3 = s (the time at which smoothstep reaches s)."""
+    return 0.5 - np.sin(np.arcsin(1 - 2 * s) / 3)

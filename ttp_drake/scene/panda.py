@@ -39,7 +39,7 @@ BASE_MASS_KG = 2.8
 HAND_MASS_KG = 0.73
 FINGER_MASS_KG = 0.015
 FINGER_MAX_M = 0.04
-FINGER_EFFORT_N = 70.0  # Franka hand: 70 N continuous grasping force
+FINGER_EFFORT_N = 70.0  # Franka hand: 70 N continuous grasping force (each pad's squeeze)
 FINGER_SPEED_M_S = 0.1
 PAD_SIZE_M = (0.020, 0.008, 0.050)  # x (across the finger), y (thickness), z (along the finger)
 PAD_MU = 1.2
@@ -157,13 +157,21 @@ def panda_hand_sdf() -> str:
     hand = Link("panda_hand", hand_parts(), HAND_MASS_KG)
     body = [link_sdf(hand)]
     joints = []
+    # As in the real hand, the fingers are coupled: one actuated joint (left), the right one
+    # mimics it (a coupler constraint, solved by SAP). The actuator's force is split between
+    # the two pads, so its limit is twice the squeeze.
     for side, name in ((1, "panda_leftfinger"), (-1, "panda_rightfinger")):
         f = Link(name, finger_parts(side), FINGER_MASS_KG, (0, 0, PALM_HEIGHT_M), (0, 0, 0))
         body.append(_link_in(name, "panda_hand", f))
-        joints.append(
-            _joint(f"{name.replace('finger', '_finger')}_joint", "prismatic", "panda_hand", name,
-                   f"0 {side} 0", 0.0, FINGER_MAX_M, FINGER_EFFORT_N, FINGER_SPEED_M_S, damping=1.0)
-        )
+        effort = 2 * FINGER_EFFORT_N if side > 0 else 0.0
+        joint = _joint(f"{name.replace('finger', '_finger')}_joint", "prismatic", "panda_hand",
+                       name, f"0 {side} 0", 0.0, FINGER_MAX_M, effort, FINGER_SPEED_M_S,
+                       damping=1.0)
+        if side < 0:
+            joint = joint.replace(
+                "</joint>",
+                '<drake:mimic joint="panda_left_finger_joint" multiplier="1" offset="0"/></joint>')
+        joints.append(joint)
     frames = [
         f'    <frame name="panda_hand_tcp" attached_to="panda_hand"><pose>0 0 {TCP_M} 0 0 0'
         "</pose></frame>",
