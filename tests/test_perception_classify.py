@@ -18,7 +18,8 @@ def test_palette_colour_shaded_or_highlighted_keeps_its_category(name):
     assert classify.classify_colour(0.8 * rgb + 0.15) == name  # a specular highlight
 
 
-@pytest.mark.parametrize("rgb", [(0.80, 0.72, 0.60), (0.55, 0.57, 0.62), (0.93, 0.93, 0.92), (0.02, 0.0, 0.03)])
+@pytest.mark.parametrize("rgb", [(0.80, 0.72, 0.60), (0.55, 0.57, 0.62), (0.93, 0.93, 0.92),
+                                 (0.02, 0.0, 0.03)])
 def test_furniture_colours_are_neutral(rgb):
     assert classify.classify_colour(np.array(rgb)) == "neutral"
 

@@ -15,7 +15,8 @@ def test_calibrate_fits_prints_residuals_and_writes_maps(tmp_path, capsys):
     text = capsys.readouterr().out
     assert "bottom: 8 points, residual rms" in text and "maps written" in text
     maps = Real2SimMaps.load(out)
-    assert np.allclose(maps.to_sim([0.5, 0.5, 0.2], "bottom"), [0.5 * 1.1 - 0.8, 0.5 * 0.95 + 0.3, 0.2], atol=2e-3)
+    want = [0.5 * 1.1 - 0.8, 0.5 * 0.95 + 0.3, 0.2]
+    assert np.allclose(maps.to_sim([0.5, 0.5, 0.2], "bottom"), want, atol=2e-3)
 
 
 def test_calibrate_bad_points_file_is_one_line_and_exit_2(tmp_path, capsys):

@@ -17,7 +17,8 @@ def session():
 
 
 def snapshots_of(session):
-    return [demo.snapshot_from_state(s.state) for s in session.steps] + [demo.snapshot_from_state(session.final_state)]
+    states = [s.state for s in session.steps] + [session.final_state]
+    return [demo.snapshot_from_state(s) for s in states]
 
 
 def test_actions_inferred_from_snapshots_are_the_sessions(session):

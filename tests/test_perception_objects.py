@@ -34,9 +34,12 @@ def match(dets, truth):
 
 def test_every_category_on_the_counter_and_in_the_racks_with_touching_neighbours():
     truth = [
-        on_counter("big_plate", -0.25, 0.50), on_counter("small_plate", -0.25 + 0.125 + 0.075, 0.50),  # touching
-        on_counter("cup", 0.15, 0.55, math.pi / 2), on_counter("glass", 0.40, 0.50), on_counter("glass", 0.50, 0.50),
-        on_counter("tray", -0.25, 0.90), on_counter("big_bowl", 0.10, 0.90), on_counter("small_bowl", 0.45, 0.95),
+        on_counter("big_plate", -0.25, 0.50),
+        on_counter("small_plate", -0.25 + 0.125 + 0.075, 0.50),  # touching the big plate
+        on_counter("cup", 0.15, 0.55, math.pi / 2),
+        on_counter("glass", 0.40, 0.50), on_counter("glass", 0.50, 0.50),  # touching
+        on_counter("tray", -0.25, 0.90), on_counter("big_bowl", 0.10, 0.90),
+        on_counter("small_bowl", 0.45, 0.95),
         in_rack("big_plate", "bottom", 0.55, -0.15), in_rack("tray", "bottom", 0.55, 0.10),
         in_rack("cup", "top", 0.60, -0.15), in_rack("small_bowl", "top", 0.62, 0.12),
     ]

@@ -44,7 +44,8 @@ def test_dishwasher_flags_from_joint_positions():
 
 def test_tokens_from_perception_equal_the_task_domains_tokens():
     state = scene_state()
-    p = obs_mod.observation_from_detections(detections_of(state), obs_mod.DishwasherState(True, state.rack_out))
+    dw = obs_mod.DishwasherState(True, state.rack_out)
+    p = obs_mod.observation_from_detections(detections_of(state), dw)
     got = obs_mod.perceived_pick_tokens(p, timestep=4)
     want = pick_tokens(observe(state), timestep=4)
     assert len(got) == len(want)
@@ -58,7 +59,8 @@ def test_tokens_from_perception_equal_the_task_domains_tokens():
 
 def test_place_tokens_follow_the_rules_of_the_rebuilt_state():
     state = scene_state()
-    p = obs_mod.observation_from_detections(detections_of(state), obs_mod.DishwasherState(True, state.rack_out))
+    dw = obs_mod.DishwasherState(True, state.rack_out)
+    p = obs_mod.observation_from_detections(detections_of(state), dw)
     tokens, actions = obs_mod.perceived_place_tokens(p, ref=0, timestep=2)
     want = place_options(state, 0)
     assert actions == [a for a, _ in want]
@@ -70,7 +72,8 @@ def test_hidden_sink_and_unknown_detections_are_left_out_with_a_reason():
             det("glass", [0.6, 0.0, 0.47, 1, 0, 0, 0], "top"),
             det("glass", [0.4, -0.6, 0.3, 1, 0, 0, 0], "sink"),
             det(UNKNOWN_CATEGORY, [0.2, 0.9, 0.5, 1, 0, 0, 0], "counter")]
-    p = obs_mod.observation_from_detections(dets, obs_mod.DishwasherState(True, {"top": False, "bottom": False}))
+    dw = obs_mod.DishwasherState(True, {"top": False, "bottom": False})
+    p = obs_mod.observation_from_detections(dets, dw)
     assert [d.ref for d in p.observation.dishes] == [0]
     reasons = [r for _d, r in p.left_out]
     assert any("pushed in" in r for r in reasons) and any("sink" in r for r in reasons)
@@ -81,7 +84,7 @@ def test_hidden_sink_and_unknown_detections_are_left_out_with_a_reason():
 
 def test_real2sim_map_moves_counter_dishes():
     maps = Real2SimMaps({"counter": WorkAreaMap(np.array([[1, 0, 0.05], [0, 1, -0.02], [0, 0, 1.0]]))})
-    p = obs_mod.observation_from_detections([det("cup", [0.1, 0.6, 0.5, 1, 0, 0, 0], "counter")],
-                                            obs_mod.DishwasherState(False, {"top": False, "bottom": False}), maps)
+    dw = obs_mod.DishwasherState(False, {"top": False, "bottom": False})
+    p = obs_mod.observation_from_detections([det("cup", [0.1, 0.6, 0.5, 1, 0, 0, 0], "counter")], dw, maps)
     assert np.allclose(p.observation.dishes[0].pose_W[:3], [0.15, 0.58, 0.5])
     assert math.isclose(p.observation.dishes[0].pose_W[3], 1.0)

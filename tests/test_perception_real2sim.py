@@ -92,8 +92,8 @@ def test_calibrate_from_points_file_and_residuals(tmp_path):
     rng = np.random.default_rng(0)
     hw = rng.uniform(0, 1, (6, 2))
     sim = hw * [1.2, 0.8] + [0.1, 0.3]
-    pts = "areas:\n  counter:\n    hw: %s\n    sim: %s\n    heights: [{hw: 0.7, sim: 0.45}]\n" % (
-        hw.tolist(), sim.tolist())
+    pts = (f"areas:\n  counter:\n    hw: {hw.tolist()}\n    sim: {sim.tolist()}\n"
+           "    heights: [{hw: 0.7, sim: 0.45}]\n")
     f = tmp_path / "points.yaml"
     f.write_text(pts)
     maps, res = real2sim.calibrate(real2sim.load_points(f))

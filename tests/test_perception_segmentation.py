@@ -70,11 +70,13 @@ def test_small_and_large_clusters_are_rejected_with_a_reason():
 
 
 def test_segment_finds_every_dish_of_a_scene():
-    dishes = [SynthDish("big_bowl", (0.0, 0.6, 0.50)), SynthDish("small_bowl", (0.0 + 0.095 + 0.082, 0.6, 0.484)),
+    dishes = [SynthDish("big_bowl", (0.0, 0.6, 0.50)),
+              SynthDish("small_bowl", (0.0 + 0.095 + 0.082, 0.6, 0.484)),  # touching
               SynthDish("glass", (0.6, -0.1, 0.469)), SynthDish("glass", (0.6, 0.0, 0.469))]
     cloud = scene_cloud(dishes, spacing_m=0.005)
     out = seg.segment(cloud.xyz, cloud.rgb, cloud.area, work_areas(), WORK_AREA_NAMES, colour_labels)
-    assert sorted(CATEGORY_NAMES[c.label] for c in out.clusters) == ["big_bowl", "glass", "glass", "small_bowl"]
+    found = sorted(CATEGORY_NAMES[c.label] for c in out.clusters)
+    assert found == ["big_bowl", "glass", "glass", "small_bowl"]
     assert {p.area: p.normal is not None for p in out.planes} == dict.fromkeys(WORK_AREA_NAMES, True)
 
 

@@ -1,12 +1,13 @@
 """Perception accuracy and speed: rendered station scenes -> tokens, against the plant's ground truth.
 
-Scenes (seeded): 1 to 12 dishes, each where some camera frames all of it, on the counter (40 % of them pushed against a dish already
-there, so touching neighbours are common; yaw a multiple of 90 degrees) and in a pulled-out
-rack (free candidates of the rack's rules, in front of the tub, the part of a pulled-out rack
-the cameras can see; the bottom rack only with the top rack in, since above it the top rack
-hides it), the dishwasher closed or open with one rack out. One station is built with four
-dishes of each category; a scene puts the ones it uses at their poses and parks the rest below
-the floor, out of every camera's view. The dishes are placed resting, not simulated.
+Scenes (seeded): 1 to 12 dishes, each where some camera frames all of it, on the counter (40 %
+of them pushed against a dish already there, so touching neighbours are common; yaw a multiple
+of 90 degrees) and in a pulled-out rack (free candidates of the rack's rules, in front of the
+tub, the part of a pulled-out rack the cameras can see; the bottom rack only with the top rack
+in, since above it the top rack hides it), the dishwasher closed or open with one rack out.
+One station is built with four dishes of each category; a scene puts the ones it uses at their
+poses and parks the rest below the floor, out of every camera's view. The dishes are placed
+resting, not simulated.
 
 Each scene's three camera images are rendered by the station's RgbdSensors (RenderEngineVtk),
 optionally through the depth noise model (`--noise`: Gaussian with a standard deviation growing
@@ -37,6 +38,9 @@ def add_arguments(p) -> None:
     p.add_argument("--scenes", type=int, default=50, metavar="N", help="random scenes (default 50)")
     p.add_argument("--seed", type=int, default=0, metavar="S")
     p.add_argument("--noise", action="store_true", help="add the depth noise model to the images")
+    p.add_argument("--stride", type=int, default=2, help="use every n-th pixel row and column (default 2)")
+    p.add_argument("--voxel-m", type=float, default=0.004,
+                   help="voxel size of the fused cloud (default 0.004)")
     p.add_argument("--min-dishes", type=int, default=1)
     p.add_argument("--max-dishes", type=int, default=12)
 
@@ -66,7 +70,8 @@ def _counter_boxes(rng, cats: list[str], views, touch_p: float = 0.4):
     out = []
 
     def free(b):
-        if b[0] < c.x_min + 0.005 or b[1] > c.x_max - 0.005 or b[2] < c.y_min + 0.005 or b[3] > c.y_max - 0.005:
+        m = 0.005
+        if b[0] < c.x_min + m or b[1] > c.x_max - m or b[2] < c.y_min + m or b[3] > c.y_max - m:
             return False
         return all(b[1] <= o[0] or o[1] <= b[0] or b[3] <= o[2] or o[3] <= b[2] for o in placed)
 
@@ -181,9 +186,9 @@ def match(detections, truth, max_m: float = MATCH_M):
 
 
 def run(args) -> dict:
+    from pydrake.common.eigen_geometry import Quaternion
     from pydrake.common.schema import Transform
     from pydrake.math import RigidTransform
-    from pydrake.common.eigen_geometry import Quaternion
 
     from ttp_drake.errors import UserError
     from ttp_drake.perception.fusion import fuse
@@ -217,7 +222,8 @@ def run(args) -> dict:
     pctx = plant.GetMyContextFromRoot(ctx)
     bodies: dict[str, list] = {c: [] for c in CATEGORY_NAMES}
     for k, info in enumerate(station_dishes(station)):
-        bodies[info.category].append((plant.GetBodyByName("body", plant.GetModelInstanceByName(info.name)), k))
+        body = plant.GetBodyByName("body", plant.GetModelInstanceByName(info.name))
+        bodies[info.category].append((body, k))
     joints = [plant.GetJointByName(n) for n in ("door_hinge", "top_rack_slide", "bottom_rack_slide")]
     views = camera_views(scenario.cameras)
     names = [c.name for c in scenario.cameras]
@@ -246,7 +252,7 @@ def run(args) -> dict:
             rgb = station.GetOutputPort(f"{n}.rgb_image").Eval(ctx).data
             images.append((noisy_depth(depth, noise_rng) if args.noise else np.array(depth), np.array(rgb)))
         t1 = time.perf_counter()
-        result = detect(fuse(images, views))
+        result = detect(fuse(images, views, args.voxel_m, stride=args.stride))
         perceived = observation_from_detections(result.detections, dishwasher_state(q))
         perceived_pick_tokens(perceived, 0)
         t2 = time.perf_counter()
@@ -267,6 +273,8 @@ def run(args) -> dict:
         "scenes": args.scenes,
         "seed": args.seed,
         "noise": bool(args.noise),
+        "stride": args.stride,
+        "voxel_m": args.voxel_m,
         "dishes": n_truth,
         "category_accuracy": n_correct / max(n_match, 1),
         "detection_recall": n_match / max(n_truth, 1),

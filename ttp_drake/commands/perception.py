@@ -40,7 +40,8 @@ def run_calibrate(args) -> int:
     maps, residuals = real2sim.calibrate(real2sim.load_points(args.points))
     for r in residuals:
         A = maps.areas[r.area].A
-        print(f"{r.area}: {r.points} points, residual rms {1000 * r.rms_m:.2f} mm, max {1000 * r.max_m:.2f} mm; "
+        print(f"{r.area}: {r.points} points, residual rms {1000 * r.rms_m:.2f} mm, "
+              f"max {1000 * r.max_m:.2f} mm; "
               f"scale ({A[0][0]:.5f}, {A[1][1]:.5f}), offset ({A[0][2]:+.4f}, {A[1][2]:+.4f}) m")
     maps.save(args.out)
     print(f"maps written to {args.out}")

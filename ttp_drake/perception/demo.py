@@ -98,7 +98,8 @@ def load_snapshots(path: str | Path, min_count: int = 2) -> list[Snapshot]:
         raise field_error(path, "version", data.get("version"), f"unsupported (this reads {VERSION})")
     snaps = data.get("snapshots")
     if not isinstance(snaps, list) or len(snaps) < min_count:
-        raise field_error(path, "snapshots", snaps if not isinstance(snaps, list) else f"{len(snaps)} entries",
+        shown = snaps if not isinstance(snaps, list) else f"{len(snaps)} entries"
+        raise field_error(path, "snapshots", shown,
                           f"need a list of {min_count} or more snapshots")
     out = []
     for i, s in enumerate(snaps):
@@ -111,7 +112,8 @@ def load_snapshots(path: str | Path, min_count: int = 2) -> list[Snapshot]:
         if not isinstance(s.get("door_open"), bool):
             raise field_error(path, f"{w}.door_open", s.get("door_open"), "must be true or false")
         ro = s.get("rack_out")
-        if not isinstance(ro, dict) or set(ro) != set(RACKS) or not all(isinstance(v, bool) for v in ro.values()):
+        if not isinstance(ro, dict) or set(ro) != set(RACKS) or \
+                not all(isinstance(v, bool) for v in ro.values()):
             raise field_error(path, f"{w}.rack_out", ro, "must be {top: bool, bottom: bool}")
         dishes = []
         for j, d in enumerate(s.get("dishes", [])):
@@ -120,7 +122,8 @@ def load_snapshots(path: str | Path, min_count: int = 2) -> list[Snapshot]:
                 raise field_error(path, f"{wd}.category", d.get("category") if isinstance(d, dict) else d,
                                   f"unknown category (known: {', '.join(CATEGORY_NAMES)})")
             pose = d.get("pose_W")
-            if not isinstance(pose, list) or len(pose) != 7 or not all(isinstance(v, (int, float)) for v in pose):
+            if not isinstance(pose, list) or len(pose) != 7 or \
+                    not all(isinstance(v, (int, float)) for v in pose):
                 raise field_error(path, f"{wd}.pose_W", pose, "must be 7 numbers (xyz + wxyz)")
             if d.get("area") not in ("counter", "top", "bottom", "sink"):
                 raise field_error(path, f"{wd}.area", d.get("area"), "must be counter, top, bottom or sink")
@@ -150,7 +153,8 @@ def _match(prev: list[tuple[int, SeenDish]], now: list[SeenDish]) -> tuple[list[
     return gone, [n for k, n in enumerate(now_counter) if k not in taken]
 
 
-def steps_from_snapshots(snaps: list[Snapshot], where: str = "<snapshots>") -> tuple[list[State], list[Action]]:
+def steps_from_snapshots(snaps: list[Snapshot], where: str = "<snapshots>"
+                         ) -> tuple[list[State], list[Action]]:
     """The task-domain states before each inferred action, and the actions."""
     first = snaps[0]
     dishes = [Dish(i, d.category, "counter", tuple(float(v) for v in d.pose_W))
@@ -191,7 +195,8 @@ def steps_from_snapshots(snaps: list[Snapshot], where: str = "<snapshots>") -> t
 
 def _place_of(state: State, dish: Dish, s: Snapshot) -> Action:
     """Where `dish` went: a new dish of its category in a rack (nearest free candidate), or the sink."""
-    placed = {(d.location, d.candidate) for d in state.dishes if d.location in RACKS and d.category == dish.category}
+    placed = {(d.location, d.candidate) for d in state.dishes
+              if d.location in RACKS and d.category == dish.category}
     for seen in s.dishes:
         if seen.category != dish.category or seen.area not in RACKS:
             continue

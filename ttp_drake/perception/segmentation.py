@@ -37,7 +37,7 @@ class SegmentationConfig:
     dbscan_eps_m: float = 0.012
     dbscan_min_points: int = 6
     min_points: int = 60  # a dish at 4 mm voxels has hundreds; fewer is a stray fragment
-    max_extent_m: float = 0.30  # a piece longer than any dish (a big plate is 0.262 m)
+    max_extent_m: float = 0.34  # a piece longer than any dish (a tray is 0.276 m) and its slack
     max_group_m: float = 0.80  # a cluster longer than three big plates is not dishes
     split_slack_m: float = 0.03  # split when longer than the category's footprint plus this
     seed: int = 0

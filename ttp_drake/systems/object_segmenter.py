@@ -25,10 +25,10 @@ class ObjectSegmenter(LeafSystem):
         - detections
     """
 
-    def __init__(self, config: DetectorConfig = DetectorConfig()):
+    def __init__(self, config: DetectorConfig | None = None):
         LeafSystem.__init__(self)
         self.set_name("ObjectSegmenter")
-        self._config = config
+        self._config = config or DetectorConfig()
         self._cloud = self.DeclareAbstractInputPort("cloud", AbstractValue.Make(Cloud.empty()))
         self.calls = 0
         self.DeclareAbstractOutputPort("detections", lambda: AbstractValue.Make(DetectionResult()),

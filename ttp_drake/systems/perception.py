@@ -21,11 +21,13 @@ class PerceptionSystems:
 
 
 def add_perception(builder: DiagramBuilder, station, camera_configs, maps: Real2SimMaps | None = None,
-                   config: DetectorConfig = DetectorConfig(), voxel_m: float = 0.004) -> PerceptionSystems:
+                   config: DetectorConfig | None = None, voxel_m: float = 0.004,
+                   stride: int = 2) -> PerceptionSystems:
     """Adds the three systems and connects them to `station`'s exported camera and dishwasher
     ports (`station` is already in `builder`)."""
     names = [c.name for c in camera_configs]
-    fusion = builder.AddSystem(PointCloudFusion(camera_views(camera_configs), voxel_m, camera_names=names))
+    fusion = builder.AddSystem(PointCloudFusion(camera_views(camera_configs), voxel_m, stride,
+                                                camera_names=names))
     for n in names:
         builder.Connect(station.GetOutputPort(f"{n}.rgb_image"), fusion.GetInputPort(f"{n}.rgb_image"))
         builder.Connect(station.GetOutputPort(f"{n}.depth_image"), fusion.GetInputPort(f"{n}.depth_image"))
