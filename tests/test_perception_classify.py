@@ -51,3 +51,14 @@ def test_size_check_accepts_smaller_rejects_larger():
 def test_nearest_known_object_of_each_box_is_itself(name):
     e = extents_m(name)
     assert classify.nearest_known_object(e[[1, 0, 2]] * 1.03) == name  # turned a quarter, a bit larger
+
+
+def test_lookup_table_labels_equal_the_direct_nearest_hue():
+    rng = np.random.default_rng(0)
+    rgb = rng.uniform(0, 1, (5000, 3))
+    hsv = classify.rgb_to_hsv(rgb)
+    direct = classify.hue_label(hsv[:, 0], classify.ColourConfig().max_hue_deg)
+    lut = classify.colour_labels(rgb)
+    coloured = lut != classify.NEUTRAL
+    # equal except within the table's 0.1 degree of a threshold
+    assert np.mean(lut[coloured] == direct[coloured]) > 0.995

@@ -58,15 +58,34 @@ def hue_distance_deg(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 _PALETTE_HUES = rgb_to_hsv(np.array([palette()[n] for n in CATEGORY_NAMES]))[:, 0]
 
 
+def hue_label(hue_deg: np.ndarray, max_hue_deg: float) -> np.ndarray:
+    """Index into CATEGORY_NAMES of the nearest palette hue, or UNKNOWN beyond `max_hue_deg`."""
+    d = hue_distance_deg(np.asarray(hue_deg, dtype=float)[:, None], _PALETTE_HUES[None, :])
+    nearest = np.argmin(d, axis=1)
+    return np.where(d[np.arange(len(d)), nearest] <= max_hue_deg, nearest, UNKNOWN)
+
+
+_LUT_BINS = 3600  # hue look-up table at 0.1 degree, for clouds of many points
+
+
 def colour_labels(rgb: np.ndarray, cfg: ColourConfig = ColourConfig()) -> np.ndarray:
     """Per colour (N, 3): the index into CATEGORY_NAMES of the nearest palette hue, or
-    NEUTRAL, or UNKNOWN."""
+    NEUTRAL, or UNKNOWN. Hues go through a 0.1-degree look-up table of `hue_label`."""
     hsv = rgb_to_hsv(np.asarray(rgb, dtype=float).reshape(-1, 3))
-    d = hue_distance_deg(hsv[:, :1], _PALETTE_HUES[None, :])
-    nearest = np.argmin(d, axis=1)
-    labels = np.where(d[np.arange(len(d)), nearest] <= cfg.max_hue_deg, nearest, UNKNOWN)
+    lut = _hue_lut(cfg.max_hue_deg)
+    labels = lut[np.minimum((hsv[:, 0] * (_LUT_BINS / 360.0)).astype(np.int64), _LUT_BINS - 1)]
     neutral = (hsv[:, 1] < cfg.min_saturation) | (hsv[:, 2] < cfg.min_value)
     return np.where(neutral, NEUTRAL, labels).astype(np.int64)
+
+
+_LUTS: dict[float, np.ndarray] = {}
+
+
+def _hue_lut(max_hue_deg: float) -> np.ndarray:
+    if max_hue_deg not in _LUTS:
+        centres = (np.arange(_LUT_BINS) + 0.5) * (360.0 / _LUT_BINS)
+        _LUTS[max_hue_deg] = hue_label(centres, max_hue_deg)
+    return _LUTS[max_hue_deg]
 
 
 def classify_colour(median_rgb: np.ndarray, cfg: ColourConfig = ColourConfig()) -> str:
