@@ -223,14 +223,18 @@ def test_hand_pushes_a_rack_in_up_to_its_limit():
     m = motions.arm_model()
     q0 = np.array(s.panda.q0)
     z = layout.rack("top").floor_z_m + 0.03  # fingertips on the rack's front wall
-    qa = motions.solve_ik(m, RigidTransform(R_WG_FORWARD, [0.45, 0, z]), q0)
-    # Fingertips 1.6 cm past the front wall pushed fully in: the joint limit must stop it.
     front_in = layout.rack("top").center_in_x_m - layout.rack("top").inner_size_m[0] / 2
-    qb = motions.solve_ik(m, RigidTransform(R_WG_FORWARD, [front_in, 0, z]), qa)
+    # Start with the fingertips 8 cm short of the front wall (the rack is out 0.25 m).
+    X_a = RigidTransform(R_WG_FORWARD, [front_in - 0.25 - 0.09, 0, z])
+    qa = motions.solve_ik(m, X_a, q0)
+    # A straight push, fingertips ending 2.6 cm past the front wall pushed fully in: the
+    # joint limit must stop the rack.
+    push = motions.straight_line(m, X_a, RigidTransform(R_WG_FORWARD, [front_in + 0.01, 0, z]),
+                                 qa, 2.0, 4.0, 0.0)
     seen = []
     motions.run_waypoints(
-        sim, station, [W(0, q0, 0.08), W(0.5, q0, 0.0), W(2.0, qa, 0.0), W(4.0, qb, 0.0),
-                       W(4.5, qb, 0.0)],
+        sim, station, [W(0, q0, 0.08), W(0.5, q0, 0.0), W(2.0, qa, 0.0)] + push[1:]
+        + [W(4.5, push[-1].q, 0.0)],
         monitor=lambda c: seen.append(station.GetOutputPort("dishwasher.state").Eval(c)[:3]))
     seen = np.array(seen)
     assert seen[0, 1] == pytest.approx(0.25, abs=1e-3)

@@ -18,6 +18,8 @@ RACK_WIRE_M = 0.006
 HANDLE_BAR_M = 0.012
 HANDLE_GAP_M = 0.03  # standoff length: the bar's distance from the surface it is mounted on
 HANDLE_LEN_M = 0.16
+# The bottom rack's bar stands higher on its posts, within the Panda's reach when pushed in.
+RACK_HANDLE_GAP_M = {"top": HANDLE_GAP_M, "bottom": 0.09}
 DOOR_DAMPING = 2.0  # N m s / rad: the door stays where it is left
 RACK_DAMPING = 10.0  # N s / m
 FURNITURE_MU = 0.6
@@ -45,11 +47,12 @@ def tub_parts() -> list[Part]:
     ]
 
 
-def _handle(prefix: str, base_xyz, outward: str, rgba=_DARK) -> list[Part]:
-    """A bar along y on two standoffs, `HANDLE_GAP_M` from the mounting point along `outward`
+def _handle(prefix: str, base_xyz, outward: str, rgba=_DARK, gap_m: float = HANDLE_GAP_M
+            ) -> list[Part]:
+    """A bar along y on two standoffs, `gap_m` from the mounting point along `outward`
     ("-x" or "+z"), centred on base_xyz."""
     bx, by, bz = base_xyz
-    g, b, half = HANDLE_GAP_M, HANDLE_BAR_M, HANDLE_LEN_M / 2 - 0.01
+    g, b, half = gap_m, HANDLE_BAR_M, HANDLE_LEN_M / 2 - 0.01
     if outward == "-x":
         bar = _box(f"{prefix}_bar", (b, HANDLE_LEN_M, b), (bx - g, by, bz), rgba)
         posts = [_box(f"{prefix}_post{i}", (g, b, b), (bx - g / 2, by + s * half, bz), rgba)
@@ -82,7 +85,7 @@ def rack_parts(name: str) -> list[Part]:
         _box("wall_left", (dx, w, h), (0, dy / 2 + w / 2, h / 2), _RACK),
         _box("wall_right", (dx, w, h), (0, -dy / 2 - w / 2, h / 2), _RACK),
     ]
-    return parts + _handle("handle", (-dx / 2 - w / 2, 0, h), "+z")
+    return parts + _handle("handle", (-dx / 2 - w / 2, 0, h), "+z", gap_m=RACK_HANDLE_GAP_M[name])
 
 
 def dishwasher_sdf() -> str:

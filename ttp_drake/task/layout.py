@@ -69,19 +69,19 @@ class DishwasherSpec:
 
 
 ROBOT_BASE_XYZ_M = (0.0, 0.0, 0.45)
-COUNTER = Box2(x_min=-0.45, x_max=0.75, y_min=0.30, y_max=1.15)
+COUNTER = Box2(x_min=-0.45, x_max=0.75, y_min=0.32, y_max=1.15)  # y_min: clear of the open door
 COUNTER_TOP_Z_M = 0.45
 SINK = Box2(x_min=0.20, x_max=0.65, y_min=-0.80, y_max=-0.40)
 SINK_DEPTH_M = 0.20
 SINK_DROP_XYZ_M = (0.425, -0.60, 0.55)  # where a dish is let go above the sink
 
 DISHWASHER = DishwasherSpec(
-    front_x_m=0.78,
+    front_x_m=0.72,  # close enough that the Panda reaches the bottom rack's handle
     width_m=0.62,
     depth_m=0.60,
     height_m=0.70,
     hinge_z_m=0.05,
-    door_length_m=0.60,
+    door_length_m=0.58,  # the open door ends short of the robot's pedestal
     door_thickness_m=0.03,
     door_open_rad=math.pi / 2,
 )
