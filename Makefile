@@ -20,7 +20,9 @@ $(STAMP): pyproject.toml
 	@$(BIN)/python -m pip install -q --upgrade pip
 	@# torch first, pinned, so pip takes the CPU build on this machine's disk and nothing pulls CUDA.
 	@$(BIN)/python -m pip install -q torch==2.13.0
-	@$(BIN)/python -m pip install -q -e '.[dev]'
+	@# [hardware]: franky and pyrealsense2, so the driver tests run against franky-sim and
+	@# librealsense software devices on loopback.
+	@$(BIN)/python -m pip install -q -e '.[dev,hardware]'
 	@touch $(STAMP)
 	@echo "setup done: $(VENV)"
 

@@ -39,7 +39,9 @@ def _write(tmp_path, body: str):
         ("default:\n  panda: {hand_width0_m: 0.2}\n", "panda.hand_width0_m", "0.2"),
         ("default:\n  random_dishes: {count: 99}\n", "random_dishes.count", "99"),
         ("default:\n  plant: {time_step: 0.0}\n", "plant.time_step", "0.0"),
-        ("default:\n  hardware: true\n", "hardware", "True"),
+        ("default:\n  hardware: true\n  driver: {relative_dynamics_factor: 2.0}\n",
+         "driver.relative_dynamics_factor", "2.0"),
+        ("default:\n  hardware: true\n  cameras: [{name: camera0}]\n", "driver.realsense_serials", "[]"),
     ],
 )
 def test_errors_name_file_key_and_value(tmp_path, body, key, value):

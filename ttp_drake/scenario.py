@@ -68,11 +68,15 @@ class PandaSettings:
 
 @dataclass
 class HardwareDriver:
-    """Settings for the hardware station (a later issue): unused in simulation."""
+    """Settings of the hardware station (`hardware: true`, see ttp_drake/hardware/)."""
 
-    franka_ip: str = ""
-    lcm_url: str = ""
-    realsense_serials: list[str] = field(default_factory=list)
+    franka_hostname: str = "172.16.0.2"  # Franka's usual FCI address; tests use 127.0.0.1
+    realtime: bool = True  # libfranka's real-time kernel check (off for simulators)
+    relative_dynamics_factor: float = 0.1  # of Franka's velocity/acceleration/jerk limits
+    arm_period_s: float = 0.01
+    hand_period_s: float = 0.05
+    hand_speed_m_s: float = 0.05
+    realsense_serials: list[str] = field(default_factory=list)  # one per camera, in order
 
 
 @dataclass
@@ -176,9 +180,22 @@ def validate(s: Scenario, where: str) -> None:
     if s.plant.time_step <= 0:
         raise field_error(where, "plant.time_step", s.plant.time_step,
                           "the station needs a discrete plant (time_step > 0)")
+    if s.plant.discrete_contact_approximation not in ("sap", "lagged", "similar"):
+        raise field_error(where, "plant.discrete_contact_approximation",
+                          s.plant.discrete_contact_approximation,
+                          "must be sap, lagged or similar (the joint PD controllers and the "
+                          "hand's finger coupler need Drake's SAP solver)")
     if s.hardware:
-        raise field_error(where, "hardware", True,
-                          "the hardware station is not built yet; use hardware: false")
+        d = s.driver
+        if len(d.realsense_serials) != len(s.cameras):
+            raise field_error(where, "driver.realsense_serials", d.realsense_serials,
+                              f"needs one serial per camera ({len(s.cameras)} cameras)")
+        if not 0.0 < d.relative_dynamics_factor <= 1.0:
+            raise field_error(where, "driver.relative_dynamics_factor", d.relative_dynamics_factor,
+                              "must be in (0, 1]")
+        for key in ("arm_period_s", "hand_period_s", "hand_speed_m_s"):
+            if not getattr(d, key) > 0:
+                raise field_error(where, f"driver.{key}", getattr(d, key), "must be > 0")
 
 
 def replace(s: Scenario, **changes) -> Scenario:

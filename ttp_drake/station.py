@@ -163,11 +163,12 @@ def _filter_collisions(plant: MultibodyPlant, scene_graph) -> None:
 
 
 def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
-    """The simulated station as one Diagram with the exported ports of the module docstring."""
+    """The station as one Diagram with the exported ports of the module docstring: simulated,
+    or with `hardware: true` the real drivers (`ttp_drake.hardware.station`, same port names)."""
     if scenario.hardware:
-        from ttp_drake.errors import UserError
+        from ttp_drake.hardware.station import MakeHardwareStation
 
-        raise UserError("hardware: true: the hardware station is not built yet")
+        return MakeHardwareStation(scenario)
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(scenario.plant, builder)
     dishes = AddStationModels(plant, scenario)

@@ -1,0 +1,63 @@
+# The hardware station: the real Franka (franky, libfranka's protocol) and three RealSense
+# cameras, with the same exported ports as the simulated station. Before use: set the robot's
+# address, your cameras' serials (in the order of `cameras`) and their calibrated poses
+# (X_PB) and intrinsics. No test connects to the address below; tests override it with
+# 127.0.0.1 (a franky-sim server) and feed software cameras.
+default:
+  dishwasher: {door_rad: 0.0, top_rack_m: 0.0, bottom_rack_m: 0.0}
+  panda:
+    q0: [0.0, -0.785398, 0.0, -2.356194, 0.0, 1.570796, 0.785398]
+    hand_width0_m: 0.08
+    hand_force_N: 40.0
+  cameras:
+  # camera0: above the counter, looking down at the dishes.
+  - name: camera0
+    fps: 30.0
+    width: 640
+    height: 480
+    focal: !FovDegrees {y: 55}
+    clipping_near: 0.05
+    clipping_far: 5.0
+    z_near: 0.1
+    z_far: 3.0
+    X_PB:
+      translation: [0.05, 0.55, 1.40]
+      rotation: !Rpy {deg: [-165.26, 0.0, -90.0]}
+    background: {rgba: [0.9, 0.9, 0.95, 1.0]}
+  # camera1: right of the robot, looking at the dishwasher and its racks.
+  - name: camera1
+    fps: 30.0
+    width: 640
+    height: 480
+    focal: !FovDegrees {y: 55}
+    clipping_near: 0.05
+    clipping_far: 5.0
+    z_near: 0.1
+    z_far: 3.0
+    X_PB:
+      translation: [0.0, -0.55, 1.30]
+      rotation: !Rpy {deg: [-137.08, 0.0, -53.75]}
+    background: {rgba: [0.9, 0.9, 0.95, 1.0]}
+  # camera2: behind-left of the robot, an overview of counter, robot and dishwasher.
+  - name: camera2
+    fps: 30.0
+    width: 640
+    height: 480
+    focal: !FovDegrees {y: 55}
+    clipping_near: 0.05
+    clipping_far: 5.0
+    z_near: 0.1
+    z_far: 3.0
+    X_PB:
+      translation: [-0.50, 0.90, 1.30]
+      rotation: !Rpy {deg: [-127.33, 0.0, -126.38]}
+    background: {rgba: [0.9, 0.9, 0.95, 1.0]}
+  hardware: true
+  driver:
+    franka_hostname: 172.16.0.2   # Franka's usual FCI address
+    realtime: true
+    relative_dynamics_factor: 0.1
+    arm_period_s: 0.01
+    hand_period_s: 0.05
+    hand_speed_m_s: 0.05
+    realsense_serials: ["REPLACE-camera0-serial", "REPLACE-camera1-serial", "REPLACE-camera2-serial"]

@@ -1,0 +1,173 @@
+"""The hardware station's drivers, against franky-sim (libfranka's protocol on 127.0.0.1) and
+librealsense software devices: the real driver code paths, no robot or camera attached."""
+
+import dataclasses
+import time
+
+import numpy as np
+import pytest
+
+from ttp_drake.errors import UserError
+from ttp_drake.hardware.franka import FrankaError, check_joint_targets, hand_command
+from ttp_drake.hardware.realsense import depth_to_image, image_to_depth_u16
+from ttp_drake.scenario import HardwareDriver, load_scenario
+from ttp_drake.scene.models import MODELS_DIR
+
+HARDWARE_YAML = MODELS_DIR.parent / "diagrams" / "hardware.yaml"
+SHARED_PORTS = ["panda.position_measured", "panda.velocity_estimated", "panda.state_estimated",
+                "hand.state", "dishwasher.state"] + [
+    f"camera{i}.{p}" for i in range(3) for p in ("rgb_image", "depth_image", "X_WB")]
+
+
+def test_joint_targets_outside_the_limits_name_the_joint():
+    q = np.array([0.0, -0.5, 0.0, -2.0, 0.0, 1.5, 0.5])
+    assert np.array_equal(check_joint_targets(q), q)
+    q[3] = 0.1  # joint 4 must stay below -0.0698
+    with pytest.raises(FrankaError, match="joint 4 target 0.1000"):
+        check_joint_targets(q)
+    with pytest.raises(FrankaError, match="7 finite"):
+        check_joint_targets([0.0] * 6)
+
+
+def test_hand_closes_with_a_grasp_and_opens_with_a_move():
+    assert hand_command(0.0, 0.08).kind == "grasp"
+    assert hand_command(0.08, 0.01).kind == "move"
+    assert hand_command(0.0805, 0.08) is None
+    assert hand_command(0.2, 0.03).width_m == 0.08  # clipped to the hand's stroke
+
+
+def test_depth_round_trips_at_the_depth_unit():
+    d = np.array([[0.0, 0.5123, np.inf], [1.0, np.nan, 2.0004]], dtype=np.float32)
+    back = depth_to_image(image_to_depth_u16(d, 0.001), 0.001).data[:, :, 0]
+    assert np.allclose(back, [[0, 0.512, 0], [1.0, 0, 2.0]], atol=1e-6)
+
+
+def test_hardware_scenario_defaults_to_the_robots_usual_address():
+    s = load_scenario(HARDWARE_YAML)
+    assert s.hardware and s.driver.franka_hostname == "172.16.0.2"
+    assert len(s.driver.realsense_serials) == len(s.cameras) == 3
+
+
+def test_unreachable_cameras_are_a_one_line_error():
+    from ttp_drake.hardware.realsense import open_camera
+
+    with pytest.raises(UserError, match="cannot start RealSense NO-SUCH-SERIAL"):
+        open_camera("NO-SUCH-SERIAL")
+
+
+@pytest.fixture(scope="module")
+def franka_sim():
+    franky_sim = pytest.importorskip("franky_sim")
+    import franky
+    from franky_sim.mujoco_simulator import MujocoSimulator
+
+    with MujocoSimulator(enable_visualization=False) as sim:
+        robot = sim.add_robot()
+        with franky_sim.SimulationServer(sim, hostname_candidates=["127.0.0.1"]) as server:
+            server.run_async()
+            assert robot.hostname == "127.0.0.1"
+            arm = franky.Robot(robot.hostname, realtime_config=franky.RealtimeConfig.Ignore)
+            arm.relative_dynamics_factor = 0.2
+            yield arm, franky.Gripper(robot.hostname)
+
+
+def _software_cameras(scenario):
+    from ttp_drake.hardware.realsense import SoftwareCamera
+
+    cams = []
+    for c in scenario.cameras:
+        _color, depth = c.MakeCameras()
+        k = depth.core().intrinsics()
+        cams.append(SoftwareCamera(c.width, c.height, k.focal_x(), k.focal_y(), k.center_x(),
+                                   k.center_y()))
+    return cams
+
+
+def _inputs(d):
+    return {d.get_input_port(i).get_name() for i in range(d.num_input_ports())}
+
+
+def _outputs(d):
+    return {d.get_output_port(i).get_name() for i in range(d.num_output_ports())}
+
+
+def _hardware_scenario():
+    s = load_scenario(HARDWARE_YAML)
+    return dataclasses.replace(s, driver=HardwareDriver(
+        franka_hostname="127.0.0.1", realtime=False, relative_dynamics_factor=0.2,
+        realsense_serials=["software"] * 3))
+
+
+@pytest.mark.slow
+def test_hardware_station_moves_the_arm_and_hand_and_exports_the_sim_ports(franka_sim):
+    from pydrake.systems.analysis import Simulator
+
+    from ttp_drake.hardware.station import MakeHardwareStation
+    from ttp_drake.station import MakeStation
+
+    arm, gripper = franka_sim
+    scenario = _hardware_scenario()
+    station = MakeHardwareStation(scenario, arm, gripper, _software_cameras(scenario))
+    sim_station = MakeStation(load_scenario())
+    assert _inputs(station) == _inputs(sim_station) == {"panda.position", "hand.position"}
+    assert set(SHARED_PORTS) <= _outputs(station) and set(SHARED_PORTS) <= _outputs(sim_station)
+
+    simulator = Simulator(station)
+    simulator.set_target_realtime_rate(1.0)
+    ctx = simulator.get_mutable_context()
+    q0 = np.array(arm.current_joint_state.position)
+    target = q0 + np.array([0.15, 0, 0, 0, 0, 0, -0.1])
+    station.GetInputPort("panda.position").FixValue(ctx, target)
+    station.GetInputPort("hand.position").FixValue(ctx, [0.02])
+    simulator.AdvanceTo(4.0)
+    q = station.GetOutputPort("panda.position_measured").Eval(ctx)
+    assert np.max(np.abs(q - target)) < 0.01, q - target
+    assert station.GetOutputPort("hand.state").Eval(ctx)[0] == pytest.approx(0.02, abs=0.005)
+    station.GetInputPort("hand.position").FixValue(ctx, [0.07])
+    simulator.AdvanceTo(6.0)
+    assert station.GetOutputPort("hand.state").Eval(ctx)[0] == pytest.approx(0.07, abs=0.005)
+    assert np.allclose(station.GetOutputPort("dishwasher.state").Eval(ctx), 0.0)
+
+
+@pytest.mark.slow
+def test_perception_reads_the_same_dishes_through_the_realsense_drivers(franka_sim):
+    """Images the simulated cameras rendered, sent through librealsense software devices and
+    the hardware station's drivers, give perception the same dishes."""
+    from pydrake.systems.analysis import Simulator
+    from pydrake.systems.framework import DiagramBuilder
+
+    from ttp_drake.hardware.station import MakeHardwareStation
+    from ttp_drake.station import MakeStation, fix_commands
+    from ttp_drake.systems.perception import add_perception
+
+    sim_scenario = load_scenario()
+    sim_station = MakeStation(sim_scenario)
+    sim_ctx = sim_station.CreateDefaultContext()
+    fix_commands(sim_station, sim_ctx, sim_scenario)
+    scenario = _hardware_scenario()
+    cams = _software_cameras(scenario)
+
+    arm, gripper = franka_sim
+    builder = DiagramBuilder()
+    station = builder.AddNamedSystem("station", MakeHardwareStation(scenario, arm, gripper, cams))
+    perception = add_perception(builder, station, scenario.cameras)
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    ctx = simulator.get_mutable_context()
+    station.GetInputPort("panda.position").FixValue(
+        station.GetMyMutableContextFromRoot(ctx), np.array(arm.current_joint_state.position))
+    station.GetInputPort("hand.position").FixValue(station.GetMyMutableContextFromRoot(ctx), [0.04])
+    for cam, cfg in zip(cams, sim_scenario.cameras):
+        rgb = sim_station.GetOutputPort(f"{cfg.name}.rgb_image").Eval(sim_ctx).data
+        depth = sim_station.GetOutputPort(f"{cfg.name}.depth_image").Eval(sim_ctx).data[:, :, 0]
+        cam.push(rgb, depth)
+    time.sleep(0.1)
+    simulator.AdvanceTo(0.1)
+    obs = perception.tokenizer.GetOutputPort("observation").Eval(
+        perception.tokenizer.GetMyContextFromRoot(ctx)).observation
+    assert sorted(o.category for o in obs.dishes) == sorted(d.category for d in sim_scenario.dishes)
+    for o in obs.dishes:
+        spawn = min(sim_scenario.dishes, key=lambda d: np.linalg.norm(
+            d.X_WO.GetDeterministicValue().translation() - o.pose_W[:3]))
+        assert spawn.category == o.category
+        assert np.linalg.norm(spawn.X_WO.GetDeterministicValue().translation()[:2] - o.pose_W[:2]) < 0.01

@@ -1,0 +1,77 @@
+"""MakeHardwareStation: the station's diagram with the real robot and cameras in it.
+
+The same exported port names as the simulated station (`ttp_drake.station`), so everything
+downstream (perception, planner, controllers) is the same object in both:
+
+.. pydrake_system::
+
+    name: station (hardware)
+    input_ports:
+    - panda.position
+    - hand.position
+    output_ports:
+    - panda.position_measured
+    - panda.velocity_estimated
+    - panda.state_estimated
+    - hand.state
+    - dishwasher.state
+    - camera0.rgb_image
+    - camera0.depth_image
+    - camera0.X_WB
+    - (camera1, camera2 likewise)
+
+The simulator-only ground truth (body poses, contact results, label images) has no
+hardware counterpart and is not exported. Run it with `Simulator.set_target_realtime_rate(1)`.
+"""
+
+from __future__ import annotations
+
+from pydrake.systems.framework import Diagram, DiagramBuilder
+
+from ttp_drake.hardware.dishwasher import DishwasherBookkeeping, joint_positions
+from ttp_drake.hardware.franka import FrankaArmDriver, FrankaHandDriver, connect
+from ttp_drake.hardware.realsense import RealSenseCamera, open_camera
+from ttp_drake.scenario import Scenario
+from ttp_drake.task import layout
+
+
+def MakeHardwareStation(scenario: Scenario, robot=None, gripper=None, cameras=None) -> Diagram:
+    """The hardware station. `robot`/`gripper` (franky objects) and `cameras` (frame sources,
+    one per scenario camera) are connected here from the scenario's driver settings unless
+    given (tests pass ones served on loopback)."""
+    d = scenario.driver
+    if robot is None or gripper is None:
+        robot, gripper = connect(d.franka_hostname, d.relative_dynamics_factor, d.realtime)
+    if cameras is None:
+        cameras = [open_camera(serial, c.width, c.height, int(round(c.fps)))
+                   for serial, c in zip(d.realsense_serials, scenario.cameras)]
+    if len(cameras) != len(scenario.cameras):
+        raise ValueError(f"{len(cameras)} camera sources for {len(scenario.cameras)} cameras")
+
+    builder = DiagramBuilder()
+    arm = builder.AddSystem(FrankaArmDriver(robot, d.arm_period_s))
+    hand = builder.AddSystem(FrankaHandDriver(gripper, d.hand_period_s, d.hand_speed_m_s,
+                                              scenario.panda.hand_force_N))
+    builder.ExportInput(arm.GetInputPort("panda.position"), "panda.position")
+    builder.ExportInput(hand.GetInputPort("hand.position"), "hand.position")
+    for name in ("panda.position_measured", "panda.velocity_estimated", "panda.state_estimated"):
+        builder.ExportOutput(arm.GetOutputPort(name), name)
+    builder.ExportOutput(hand.GetOutputPort("hand.state"), "hand.state")
+
+    dw = scenario.dishwasher
+    q0 = joint_positions(dw.door_rad > 0.5 * layout.DISHWASHER.door_open_rad,
+                         dw.top_rack_m > 0.5 * layout.rack("top").travel_m,
+                         dw.bottom_rack_m > 0.5 * layout.rack("bottom").travel_m)
+    book = builder.AddSystem(DishwasherBookkeeping(q0))
+    builder.ExportOutput(book.GetOutputPort("dishwasher.state"), "dishwasher.state")
+
+    for config, source in zip(scenario.cameras, cameras):
+        cam = builder.AddNamedSystem(
+            f"realsense_{config.name}",
+            RealSenseCamera(source, config.X_PB.GetDeterministicValue(), config.width, config.height,
+                            1.0 / config.fps))
+        for port in ("rgb_image", "depth_image", "X_WB"):
+            builder.ExportOutput(cam.GetOutputPort(port), f"{config.name}.{port}")
+    diagram = builder.Build()
+    diagram.set_name("station")
+    return diagram
