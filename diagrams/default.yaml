@@ -39,7 +39,7 @@ default:
       translation: [0.05, 0.55, 1.40]
       rotation: !Rpy {deg: [-165.26, 0.0, -90.0]}
     background: {rgba: [0.9, 0.9, 0.95, 1.0]}
-  # camera1: right of the robot, looking at the dishwasher and its racks.
+  # camera1: above the sink, looking at the dishwasher's front and its pulled-out racks.
   - name: camera1
     width: 640
     height: 480
@@ -49,8 +49,8 @@ default:
     z_near: 0.1
     z_far: 3.0
     X_PB:
-      translation: [0.0, -0.55, 1.30]
-      rotation: !Rpy {deg: [-137.08, 0.0, -53.75]}
+      translation: [0.30, -0.80, 1.20]
+      rotation: !Rpy {deg: [-138.03, 0.0, -20.56]}
     background: {rgba: [0.9, 0.9, 0.95, 1.0]}
   # camera2: behind-left of the robot, an overview of counter, robot and dishwasher.
   - name: camera2

@@ -339,20 +339,24 @@ def test_meshcat_recording_renders_in_headless_chromium(tmp_path):
 
 
 @pytest.mark.slow
-def test_hand_pulls_the_top_rack_out_by_its_handle():
-    """Fingers closing vertically on the handle bar, the hand pulls straight back 40 cm."""
-    from ttp_drake.scene.dishwasher import HANDLE_GAP_M, RACK_WIRE_M
+@pytest.mark.parametrize("rack, pitch_deg", [("top", 0.0), ("bottom", 15.0)])
+def test_hand_pulls_a_rack_out_by_its_handle(rack, pitch_deg):
+    """Fingers closing across the handle bar, the hand pulls straight back 40 cm."""
+    from ttp_drake.scene.dishwasher import RACK_HANDLE_GAP_M, RACK_WIRE_M
 
     s = Scenario(dishwasher=DishwasherInit(door_rad=layout.DISHWASHER.door_open_rad))
     station, sim, ctx = _sim(s)
     m = motions.arm_model()
-    r = layout.rack("top")
+    r = layout.rack(rack)
     bar = np.array([r.center_in_x_m - r.inner_size_m[0] / 2 - RACK_WIRE_M / 2, 0.0,
-                    r.floor_z_m + r.wall_height_m + HANDLE_GAP_M])
-    R = RotationMatrix(np.array([[0, 0, 1.0], [1.0, 0, 0], [0, 1.0, 0]]))  # forward, close along z
-    grip = bar + [0.015, 0, 0]  # the bar in the middle of the pads
+                    r.floor_z_m + r.wall_height_m + RACK_HANDLE_GAP_M[rack]])
+    # Hand pointing forward (tilted down by pitch_deg), fingers closing across the bar.
+    R = RotationMatrix.MakeYRotation(np.radians(pitch_deg)) @ RotationMatrix(
+        np.array([[0, 0, 1.0], [1.0, 0, 0], [0, 1.0, 0]]))
+    approach = R.matrix()[:, 2]
+    grip = bar + 0.015 * approach  # the bar in the middle of the pads
     q0 = np.array(s.panda.q0)
-    qa = motions.solve_ik(m, RigidTransform(R, grip - [0.10, 0, 0]), q0)
+    qa = motions.solve_ik(m, RigidTransform(R, grip - 0.10 * approach), q0)
     qb = motions.solve_ik(m, RigidTransform(R, grip), qa)
     pull = motions.straight_line(m, RigidTransform(R, grip), RigidTransform(R, grip - [0.40, 0, 0]),
                                  qb, 3.8, 5.8, 0.0)
@@ -361,6 +365,7 @@ def test_hand_pulls_the_top_rack_out_by_its_handle():
                           + pull[1:] + [W(6.1, pull[-1].q, 0.0)])
     q = station.GetOutputPort("dishwasher.state").Eval(ctx)[:3]
     width = station.GetOutputPort("hand.state").Eval(ctx)[0]
-    assert 0.33 < q[1] <= r.travel_m + 1e-3, f"the top rack came out {q[1]:.3f} m"
-    assert q[2] == pytest.approx(0.0, abs=1e-6)
-    assert 0.008 < width < 0.014, "still holding the 12 mm bar"
+    i, other = (1, 2) if rack == "top" else (2, 1)
+    assert 0.33 < q[i] <= r.travel_m + 1e-3, f"the {rack} rack came out {q[i]:.3f} m"
+    assert q[other] == pytest.approx(0.0, abs=1e-6)
+    assert 0.008 < width < 0.016, "still holding the 12 mm bar"
