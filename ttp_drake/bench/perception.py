@@ -19,12 +19,15 @@ greedily by distance. recall = matched true dishes / true dishes; precision = ma
 detections / detections; category_accuracy = matched detections with the right category /
 matched; median_position_error_m = median 3-D distance of matched detections (the detection's
 own pose, before rack dishes are put on their candidate); ms_per_step = median wall time from
-the three cameras' images to the pick tokens (rendering excluded; it is `render_ms`).
+the three cameras' images to the pick tokens (rendering excluded; it is `render_ms`);
+cpu_ms_per_step the CPU time of the same (all threads), which other work on a shared machine
+inflates less than the wall time (the report gives the load average too).
 """
 
 from __future__ import annotations
 
 import math
+import os
 import time
 
 import numpy as np
@@ -231,7 +234,7 @@ def run(args) -> dict:
     noise_rng = np.random.default_rng(args.seed + 1)
 
     n_truth = n_det = n_match = n_correct = 0
-    errors, step_ms, render_ms, confusions = [], [], [], {}
+    errors, step_ms, cpu_ms, render_ms, confusions = [], [], [], [], {}
     for _scene in range(args.scenes):
         q, dishes = random_scene(rng, int(rng.integers(args.min_dishes, args.max_dishes + 1)), views)
         for j, v in zip(joints, q):
@@ -251,13 +254,14 @@ def run(args) -> dict:
             depth = station.GetOutputPort(f"{n}.depth_image").Eval(ctx).data[..., 0]
             rgb = station.GetOutputPort(f"{n}.rgb_image").Eval(ctx).data
             images.append((noisy_depth(depth, noise_rng) if args.noise else np.array(depth), np.array(rgb)))
-        t1 = time.perf_counter()
+        t1, c1 = time.perf_counter(), time.process_time()
         result = detect(fuse(images, views, args.voxel_m, stride=args.stride))
         perceived = observation_from_detections(result.detections, dishwasher_state(q))
         perceived_pick_tokens(perceived, 0)
-        t2 = time.perf_counter()
+        t2, c2 = time.perf_counter(), time.process_time()
         render_ms.append(1000 * (t1 - t0))
         step_ms.append(1000 * (t2 - t1))
+        cpu_ms.append(1000 * (c2 - c1))
         pairs = match(result.detections, dishes)
         n_truth += len(dishes)
         n_det += len(result.detections)
@@ -283,6 +287,9 @@ def run(args) -> dict:
         "p95_position_error_m": float(np.percentile(errors, 95)) if errors else float("nan"),
         "ms_per_step": float(np.median(step_ms)),
         "ms_per_step_p95": float(np.percentile(step_ms, 95)),
+        "cpu_ms_per_step": float(np.median(cpu_ms)),
+        "load_average_1min": os.getloadavg()[0],
+        "cpu_count": os.cpu_count(),
         "render_ms": float(np.median(render_ms[1:] or render_ms)),
         "confusions": confusions,
     }
