@@ -104,3 +104,17 @@ def test_voxel_downsample_averages_per_voxel_and_area():
     assert np.allclose(c.xyz[i], [0.002, 0.002, 0.002]) and np.allclose(c.rgb[i], [0.5, 0.5, 0])
     with pytest.raises(ValueError):
         fusion.voxel_downsample(c, 0.0)
+
+
+@pytest.mark.parametrize("stride", [1, 3])
+def test_cached_rays_give_the_back_projected_points(stride):
+    K = Intrinsics.from_fov_y(40, 30, math.radians(50))
+    X_WC = look_at(np.array([0.3, -0.2, 1.2]), [0.0, 0.5, 0.45])
+    rng = np.random.default_rng(1)
+    depth = rng.uniform(0.5, 2.0, (30, 40)).astype(np.float32)
+    depth[3, 4] = np.inf
+    rgb = rng.integers(0, 255, (30, 40, 4), dtype=np.uint8)
+    for _ in range(2):  # the second call reads the cache
+        c = fusion.camera_cloud_W(depth, rgb, K, X_WC, stride=stride)
+        p_C, col = fusion.depth_to_points_C(depth, K, rgb, stride=stride)
+        assert np.allclose(c.xyz, fusion.transform_points(X_WC, p_C)) and np.allclose(c.rgb, col)

@@ -42,8 +42,8 @@ def add_arguments(p) -> None:
     p.add_argument("--seed", type=int, default=0, metavar="S")
     p.add_argument("--noise", action="store_true", help="add the depth noise model to the images")
     p.add_argument("--stride", type=int, default=2, help="use every n-th pixel row and column (default 2)")
-    p.add_argument("--voxel-m", type=float, default=0.004,
-                   help="voxel size of the fused cloud (default 0.004)")
+    p.add_argument("--voxel-m", type=float, default=0.005,
+                   help="voxel size of the fused cloud (default 0.005)")
     p.add_argument("--min-dishes", type=int, default=1)
     p.add_argument("--max-dishes", type=int, default=12)
 

@@ -107,11 +107,47 @@ def transform_points(X_AB: np.ndarray, p_B: np.ndarray) -> np.ndarray:
     return np.einsum("ij,nj->ni", T[:3, :3], p_B) + T[:3, 3]
 
 
+_RAYS: dict[tuple, np.ndarray] = {}
+
+
+def rays_W(K: Intrinsics, X_WC, stride: int) -> np.ndarray:
+    """(H', W', 3) world directions of the pixels' rays scaled to unit depth along the optical
+    axis, so that p_W = p_WC + z * ray (cached per camera; the cameras do not move)."""
+    T = X_WC.GetAsMatrix4() if hasattr(X_WC, "GetAsMatrix4") else np.asarray(X_WC, dtype=float)
+    key = (K, stride, T.tobytes())
+    if key not in _RAYS:
+        if len(_RAYS) > 64:
+            _RAYS.clear()
+        v, u = np.mgrid[0:K.height:stride, 0:K.width:stride]
+        d_C = np.stack([(u - K.cx) / K.fx, (v - K.cy) / K.fy, np.ones(u.shape)], axis=-1)
+        _RAYS[key] = np.einsum("ij,hwj->hwi", T[:3, :3], d_C)
+    return _RAYS[key]
+
+
 def camera_cloud_W(depth: np.ndarray, rgb: np.ndarray | None, K: Intrinsics, X_WC,
                    z_range_m: tuple[float, float] = (0.0, np.inf), stride: int = 1) -> Cloud:
-    """One camera's images to a coloured cloud in the world frame (not cropped)."""
-    p_C, colours = depth_to_points_C(depth, K, rgb, z_range_m, stride)
-    return Cloud(transform_points(X_WC, p_C), colours, np.full(len(p_C), -1, dtype=np.int8))
+    """One camera's images to a coloured cloud in the world frame (not cropped); the same
+    points as `transform_points(X_WC, depth_to_points_C(...))`, from cached rays."""
+    depth = np.asarray(depth, dtype=np.float32)
+    if depth.ndim == 3:
+        depth = depth[..., 0]
+    if depth.shape != (K.height, K.width):
+        raise ValueError(f"depth image is {depth.shape[1]}x{depth.shape[0]}, intrinsics say "
+                         f"{K.width}x{K.height}")
+    d = depth[::stride, ::stride]
+    ok = np.isfinite(d) & (d > max(z_range_m[0], 0.0)) & (d < z_range_m[1])
+    T = X_WC.GetAsMatrix4() if hasattr(X_WC, "GetAsMatrix4") else np.asarray(X_WC, dtype=float)
+    z = d[ok].astype(float)
+    p_W = rays_W(K, T, stride)[ok] * z[:, None] + T[:3, 3]
+    if rgb is None:
+        colours = np.zeros_like(p_W)
+    else:
+        rgb = np.asarray(rgb)
+        if rgb.shape[:2] != depth.shape:
+            raise ValueError(f"colour image {rgb.shape[:2]} and depth image {depth.shape} differ")
+        c = rgb[::stride, ::stride, :3][ok]
+        colours = c.astype(float) / 255.0 if rgb.dtype == np.uint8 else c.astype(float)
+    return Cloud(p_W, colours, np.full(len(p_W), -1, dtype=np.int8))
 
 
 def merge(clouds: list[Cloud]) -> Cloud:
@@ -211,7 +247,7 @@ class CameraView:
 
 
 def fuse(images: list[tuple[np.ndarray, np.ndarray | None]], cameras: list[CameraView],
-         voxel_m: float = 0.004, areas: dict[str, WorkArea] | None = None,
+         voxel_m: float = 0.005, areas: dict[str, WorkArea] | None = None,
          stride: int = 1, max_range_m: float = 4.0) -> Cloud:
     """(depth, rgb) per camera -> one cropped, downsampled, coloured world cloud."""
     if len(images) != len(cameras):

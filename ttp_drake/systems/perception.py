@@ -21,7 +21,7 @@ class PerceptionSystems:
 
 
 def add_perception(builder: DiagramBuilder, station, camera_configs, maps: Real2SimMaps | None = None,
-                   config: DetectorConfig | None = None, voxel_m: float = 0.004,
+                   config: DetectorConfig | None = None, voxel_m: float = 0.005,
                    stride: int = 2) -> PerceptionSystems:
     """Adds the three systems and connects them to `station`'s exported camera and dishwasher
     ports (`station` is already in `builder`)."""

@@ -59,11 +59,11 @@ class PointCloudFusion(LeafSystem):
     ``point_cloud`` the same points as a Drake PointCloud (xyz + rgb) for Meshcat and grasping.
 
     ``stride`` 2 (every other pixel row and column) is the default: at the station's 1.3-1.5 m
-    the pixels are then 5-6 mm apart on the dishes, about the voxel size, and fusion costs a
+    the pixels are then 5-6 mm apart on the dishes, about the voxel size (5 mm), and fusion costs a
     quarter; `ttp-drake bench perception --stride 1` measures the same accuracy (README).
     """
 
-    def __init__(self, cameras: list[CameraView], voxel_m: float = 0.004, stride: int = 2,
+    def __init__(self, cameras: list[CameraView], voxel_m: float = 0.005, stride: int = 2,
                  max_range_m: float = 4.0, camera_names: list[str] | None = None):
         LeafSystem.__init__(self)
         self.set_name("PointCloudFusion")
