@@ -105,7 +105,8 @@ def test_colour_contradicted_by_size_is_unknown_with_the_reason():
     d = on_counter("big_bowl", 0.1, 0.7, rgb=category("small_plate").rgb)
     res = objects.detect(voxel_downsample(scene_cloud([d]), 0.004))
     assert [x.category for x in res.detections] == [UNKNOWN_CATEGORY]
-    assert "small_plate" in res.detections[0].reason and "height" in res.detections[0].reason
+    why = res.detections[0].reason
+    assert "small_plate" in why and "height" in why and "nearest a big_bowl" in why
 
 
 def test_empty_scene_has_no_detections():

@@ -156,7 +156,8 @@ def detect(cloud: Cloud, cfg: DetectorConfig = DetectorConfig(), areas: dict | N
         if name != UNKNOWN_CATEGORY:
             ok, why = classify.size_consistent(name, ext, in_rack, cfg.size_tol_m)
             if not ok:
-                name, reason = UNKNOWN_CATEGORY, why
+                near = classify.nearest_known_object(ext, in_rack)
+                name, reason = UNKNOWN_CATEGORY, f"{why}; its size is nearest a {near}"
                 pose, ext = estimate_pose(name, xyz, cl.support_z_m, in_rack)
         out.detections.append(Detection(name, pose, cl.area, len(cl.indices), median, ext,
                                         xyz.mean(axis=0), reason))
