@@ -369,3 +369,70 @@ def test_hand_pulls_a_rack_out_by_its_handle(rack, pitch_deg):
     assert 0.33 < q[i] <= r.travel_m + 1e-3, f"the {rack} rack came out {q[i]:.3f} m"
     assert q[other] == pytest.approx(0.0, abs=1e-6)
     assert 0.008 < width < 0.016, "still holding the 12 mm bar"
+
+
+@pytest.mark.slow
+def test_hand_opens_the_closed_door_by_its_handle():
+    """Pinch the door's handle bar and pull it 0.3 rad open, let go, reach over the top edge
+    and push the door's inner face down along its arc until the hinge's limit stops it."""
+    from ttp_drake.scene.dishwasher import HANDLE_GAP_M
+
+    d = layout.DISHWASHER
+    s = Scenario()
+    station, sim, ctx = _sim(s)
+    m = motions.arm_model()
+    R_fwd = RotationMatrix(np.array([[0, 0, 1.0], [1.0, 0, 0], [0, 1.0, 0]]))  # close along z
+    R_down = motions.R_WG_DOWN_X
+
+    def X_WD(theta):  # the door's hinge frame at opening angle theta
+        return RigidTransform(RotationMatrix.MakeYRotation(-theta), [d.front_x_m, 0, d.hinge_z_m])
+
+    p_D_bar = np.array([-d.door_thickness_m - HANDLE_GAP_M, 0, d.door_length_m - 0.06])
+    X_DG = X_WD(0).inverse() @ RigidTransform(R_fwd, (X_WD(0) @ p_D_bar) + [0.015, 0, 0])
+
+    def on_inner_face(theta, s_m=0.45, depth_m=0.01):  # TCP with the fingertips on the face
+        u = np.array([-np.sin(theta), 0, np.cos(theta)])
+        n = np.array([np.cos(theta), 0, np.sin(theta)])
+        tip = np.array([d.front_x_m, 0, d.hinge_z_m]) + s_m * u - depth_m * n
+        return RigidTransform(R_down, tip + [0, 0, 0.01])
+
+    q0 = np.array(s.panda.q0)
+    X_grip = X_WD(0) @ X_DG
+    qa = motions.solve_ik(m, RigidTransform(R_fwd, X_grip.translation() - [0.10, 0, 0]), q0)
+    qb = motions.solve_ik(m, X_grip, qa)
+    plan = [W(0, q0, 0.08), W(1.5, qa, 0.03), W(2.5, qb, 0.03), W(3.3, qb, 0.0), W(3.8, qb, 0.0)]
+    th_pull, q = 0.3, qb
+    for i in range(1, 9):  # the grasp rides the door's rotation
+        q = motions.solve_ik(m, X_WD(th_pull * i / 8) @ X_DG, q)
+        plan.append(W(3.8 + 2.0 * motions._smooth_time(i / 8), q, 0.0, smooth=False))
+    X_rel = X_WD(th_pull) @ X_DG
+    plan.append(W(6.3, q, 0.03))  # let go
+    top_edge = X_WD(th_pull) @ np.array([0, 0, d.door_length_m])
+    X_back = RigidTransform(R_fwd, X_rel.translation() - [0.06, 0, 0])
+    X_up = RigidTransform(R_fwd, [X_back.translation()[0], 0, top_edge[2] + 0.12])
+    X_touch = on_inner_face(th_pull, depth_m=0.0)
+    X_above = RigidTransform(R_down, [X_touch.translation()[0], 0, X_up.translation()[2]])
+    t = 6.3
+    plan += motions.straight_line(m, X_rel, X_back, q, t, t + 0.7, 0.03)[1:]
+    plan += motions.straight_line(m, X_back, X_up, plan[-1].q, t + 0.7, t + 1.7, 0.03)[1:]
+    q_turn = motions.solve_ik(m, RigidTransform(R_down, X_up.translation()), plan[-1].q)
+    plan.append(W(t + 2.7, q_turn, 0.0))
+    plan += motions.straight_line(m, RigidTransform(R_down, X_up.translation()), X_above, q_turn,
+                                  t + 2.7, t + 3.7, 0.0)[1:]
+    plan += motions.straight_line(m, X_above, X_touch, plan[-1].q, t + 3.7, t + 4.7, 0.0)[1:]
+    q, t = plan[-1].q, t + 4.7
+    for i in range(1, 17):  # push along the arc, down to flat
+        q = motions.solve_ik(m, on_inner_face(th_pull + (1.5 - th_pull) * i / 16), q)
+        plan.append(W(t + 3.0 * motions._smooth_time(i / 16), q, 0.0, smooth=False))
+    plan.append(W(t + 3.5, q, 0.0))
+    seen = []
+    motions.run_waypoints(
+        sim, station, plan,
+        monitor=lambda c: seen.append(station.GetOutputPort("dishwasher.state").Eval(c)[:3]))
+    seen = np.array(seen)
+    times = np.arange(1, len(seen) + 1) * 0.01
+    assert seen[times <= 3.8, 0].max() < 0.01, "the door stayed shut until pulled"
+    assert seen[np.abs(times - 6.3) < 0.05, 0].min() > 0.2, "pulled open by the handle"
+    assert seen[-1, 0] == pytest.approx(d.door_open_rad, abs=0.02), "pushed flat"
+    assert seen[:, 0].max() < d.door_open_rad + 1e-3 and seen[:, 0].min() > -1e-3
+    assert np.allclose(seen[:, 1:], 0.0, atol=1e-6), "the racks did not move"

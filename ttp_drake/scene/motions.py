@@ -80,11 +80,16 @@ def solve_ik(model: ArmModel, X_WG: RigidTransform, q_seed, pos_tol_m: float = 1
     for i in fingers:
         prog.AddBoundingBoxConstraint(0.04, 0.04, q_var[i])
         seed[i] = 0.04
-    prog.SetInitialGuess(q_var, seed)
-    result = Solve(prog)
-    if not result.is_success():
-        raise IkFailed(f"no IK solution for the hand at {X_WG.translation()}")
-    return np.asarray(result.GetSolution(q_var))[arm_idx]
+    # The solver is local: if the seed fails, try again from the home pose (still preferring
+    # joints near the seed through the cost).
+    for start in (seed[arm_idx], np.asarray(panda.HOME_Q)):
+        guess = seed.copy()
+        guess[arm_idx] = start
+        prog.SetInitialGuess(q_var, guess)
+        result = Solve(prog)
+        if result.is_success():
+            return np.asarray(result.GetSolution(q_var))[arm_idx]
+    raise IkFailed(f"no IK solution for the hand at {X_WG.translation()}")
 
 
 @dataclass
