@@ -1,4 +1,5 @@
 import numpy as np
+import pytest
 
 from ttp_drake.cli import main
 from ttp_drake.perception.real2sim import Real2SimMaps
@@ -26,3 +27,20 @@ def test_calibrate_bad_points_file_is_one_line_and_exit_2(tmp_path, capsys):
     err = capsys.readouterr().err
     assert str(pts) in err and "extra" in err and len(err.strip().splitlines()) == 1
     assert not (tmp_path / "m.yaml").exists()
+
+
+@pytest.mark.slow
+def test_perceive_prints_detections_and_appends_snapshots(tmp_path, capsys):
+    import json
+
+    from ttp_drake.perception.demo import load_snapshots
+
+    snap, report = tmp_path / "demo.json", tmp_path / "seen.json"
+    for _ in range(2):
+        assert main(["perceive", "--snapshot", str(snap), "--json", str(report)]) == 0
+    out = capsys.readouterr().out
+    assert "6 dish tokens" in out and "snapshot 1 appended" in out
+    seen = json.loads(report.read_text())
+    assert sorted(d["category"] for d in seen["detections"]) == sorted(
+        ["glass", "cup", "small_bowl", "small_plate", "big_bowl", "big_plate"])
+    assert len(load_snapshots(snap)) == 2

@@ -89,3 +89,50 @@ def test_systems_compute_only_when_asked_and_once_per_decision(diagram):
     sim.AdvanceTo(0.02)  # the next decision sees new images
     ps.tokenizer.GetOutputPort("pick_tokens").Eval(tctx)
     assert ps.fusion.calls == before[0] + 2
+
+
+@pytest.mark.slow
+def test_demonstration_from_rendered_snapshots_infers_the_persons_actions():
+    """A person opens the door, pulls the top rack out, puts the cup in it and drops the glass
+    in the sink; a snapshot of perception after each step gives back those four actions."""
+    from pydrake.math import RigidTransform
+
+    from ttp_drake.perception.demo import snapshot_from_perceived, steps_from_snapshots
+    from ttp_drake.scenario import load_scenario
+    from ttp_drake.task.state import Action
+
+    scenario = load_scenario()
+    b = DiagramBuilder()
+    station = b.AddSystem(MakeStation(scenario))
+    ps = add_perception(b, station, scenario.cameras)
+    d = b.Build()
+    ctx = d.CreateDefaultContext()
+    fix_commands(station, station.GetMyContextFromRoot(ctx), scenario)
+    plant = station_plant(station)
+    pctx = plant.GetMyContextFromRoot(ctx)
+    tctx = ps.tokenizer.GetMyContextFromRoot(ctx)
+    body = {i.category: plant.GetBodyByName("body", plant.GetModelInstanceByName(i.name))
+            for i in station_dishes(station)}
+
+    def snap():
+        return snapshot_from_perceived(ps.tokenizer.GetOutputPort("observation").Eval(tctx))
+
+    snaps = [snap()]
+    plant.GetJointByName("door_hinge").set_angle(pctx, layout.DISHWASHER.door_open_rad)
+    snaps.append(snap())
+    plant.GetJointByName("top_rack_slide").set_translation(pctx, layout.rack("top").travel_m)
+    snaps.append(snap())
+    cand = layout.candidates("top", "cup")[-1]  # the front of the rack
+    plant.SetFreeBodyPose(pctx, body["cup"], RigidTransform(layout.dish_in_rack_pose_W(cand, True)[:3]))
+    snaps.append(snap())
+    floor = layout.COUNTER_TOP_Z_M - layout.SINK_DEPTH_M
+    x, y = layout.SINK.center
+    plant.SetFreeBodyPose(pctx, body["glass"], RigidTransform([x, y, floor + 0.07]))
+    snaps.append(snap())
+
+    assert [len(s.dishes) for s in snaps] == [6, 6, 6, 6, 5]
+    states, actions = steps_from_snapshots(snaps)
+    cup = next(dd.id for dd in states[0].dishes if dd.category == "cup")
+    glass = next(dd.id for dd in states[0].dishes if dd.category == "glass")
+    assert actions == [Action("toggle", "door"), Action("toggle", "top"),
+                       Action("place", cup, "top", cand.index), Action("sink", glass)]
