@@ -117,4 +117,5 @@ def test_cached_rays_give_the_back_projected_points(stride):
     for _ in range(2):  # the second call reads the cache
         c = fusion.camera_cloud_W(depth, rgb, K, X_WC, stride=stride)
         p_C, col = fusion.depth_to_points_C(depth, K, rgb, stride=stride)
-        assert np.allclose(c.xyz, fusion.transform_points(X_WC, p_C)) and np.allclose(c.rgb, col)
+        assert np.allclose(c.xyz, fusion.transform_points(X_WC, p_C), atol=1e-6)  # float32: a micrometre
+        assert np.allclose(c.rgb, col)

@@ -120,7 +120,7 @@ def rays_W(K: Intrinsics, X_WC, stride: int) -> np.ndarray:
             _RAYS.clear()
         v, u = np.mgrid[0:K.height:stride, 0:K.width:stride]
         d_C = np.stack([(u - K.cx) / K.fx, (v - K.cy) / K.fy, np.ones(u.shape)], axis=-1)
-        _RAYS[key] = np.einsum("ij,hwj->hwi", T[:3, :3], d_C)
+        _RAYS[key] = np.einsum("ij,hwj->hwi", T[:3, :3], d_C).astype(np.float32)
     return _RAYS[key]
 
 
@@ -137,8 +137,8 @@ def camera_cloud_W(depth: np.ndarray, rgb: np.ndarray | None, K: Intrinsics, X_W
     d = depth[::stride, ::stride]
     ok = np.isfinite(d) & (d > max(z_range_m[0], 0.0)) & (d < z_range_m[1])
     T = X_WC.GetAsMatrix4() if hasattr(X_WC, "GetAsMatrix4") else np.asarray(X_WC, dtype=float)
-    z = d[ok].astype(float)
-    p_W = rays_W(K, T, stride)[ok] * z[:, None] + T[:3, 3]
+    # float32 until the crop: a camera's millimetres need no more, and it halves the traffic.
+    p_W = rays_W(K, T, stride)[ok] * d[ok][:, None] + T[:3, 3].astype(np.float32)
     if rgb is None:
         colours = np.zeros_like(p_W)
     else:
@@ -146,7 +146,7 @@ def camera_cloud_W(depth: np.ndarray, rgb: np.ndarray | None, K: Intrinsics, X_W
         if rgb.shape[:2] != depth.shape:
             raise ValueError(f"colour image {rgb.shape[:2]} and depth image {depth.shape} differ")
         c = rgb[::stride, ::stride, :3][ok]
-        colours = c.astype(float) / 255.0 if rgb.dtype == np.uint8 else c.astype(float)
+        colours = c.astype(np.float32) / np.float32(255.0) if rgb.dtype == np.uint8 else c.astype(np.float32)
     return Cloud(p_W, colours, np.full(len(p_W), -1, dtype=np.int8))
 
 
@@ -224,7 +224,7 @@ def voxel_downsample(cloud: Cloud, voxel_m: float) -> Cloud:
         return cloud
     if voxel_m <= 0:
         raise ValueError(f"voxel size must be positive, got {voxel_m}")
-    keys = np.floor(cloud.xyz / voxel_m).astype(np.int64)
+    keys = np.floor(cloud.xyz / np.float32(voxel_m)).astype(np.int64)
     keys -= keys.min(axis=0)
     span = keys.max(axis=0) + 1
     flat = (keys[:, 0] * span[1] + keys[:, 1]) * span[2] + keys[:, 2]
