@@ -22,7 +22,7 @@ default:
     hand_width0_m: 0.08
     hand_force_N: 40.0
   plant:
-    time_step: 0.002
+    time_step: 0.004
     contact_model: point
     discrete_contact_approximation: lagged
   cameras:

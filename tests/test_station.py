@@ -350,9 +350,10 @@ def test_hand_pulls_a_rack_out_by_its_handle(rack, pitch_deg):
     r = layout.rack(rack)
     bar = np.array([r.center_in_x_m - r.inner_size_m[0] / 2 - RACK_WIRE_M / 2, 0.0,
                     r.floor_z_m + r.wall_height_m + RACK_HANDLE_GAP_M[rack]])
-    # Hand pointing forward (tilted down by pitch_deg), fingers closing across the bar.
+    # Hand pointing forward (tilted down by pitch_deg), fingers closing across the bar, the
+    # wrist below the hand (clear of the rack above).
     R = RotationMatrix.MakeYRotation(np.radians(pitch_deg)) @ RotationMatrix(
-        np.array([[0, 0, 1.0], [1.0, 0, 0], [0, 1.0, 0]]))
+        np.array([[0, 0, 1.0], [1.0, 0, 0], [0, 1.0, 0]])) @ RotationMatrix.MakeZRotation(np.pi)
     approach = R.matrix()[:, 2]
     grip = bar + 0.015 * approach  # the bar in the middle of the pads
     q0 = np.array(s.panda.q0)
@@ -436,3 +437,19 @@ def test_hand_opens_the_closed_door_by_its_handle():
     assert seen[-1, 0] == pytest.approx(d.door_open_rad, abs=0.02), "pushed flat"
     assert seen[:, 0].max() < d.door_open_rad + 1e-3 and seen[:, 0].min() > -1e-3
     assert np.allclose(seen[:, 1:], 0.0, atol=1e-6), "the racks did not move"
+
+
+def test_default_dishes_are_within_reach():
+    """A top-down pinch on each default dish's wall (or rim) has an IK solution."""
+    s = load_scenario()
+    m = motions.arm_model()
+    q = np.array(s.panda.q0)
+    for d in s.dishes:
+        c = d.X_WO.GetDeterministicValue().translation()
+        p = _grasp_points(d.category, c) if d.category in ("cup", "glass", "small_plate",
+                                                            "big_plate") else None
+        if p is None:  # bowls: the wall's top at the -y side
+            hx, hy, hz = category(d.category).half_extents_m
+            p = np.array([c[0], c[1] - min(hx, hy) + WALL_M / 2, c[2] + hz - 0.02])
+        for dz in (0.0, 0.12):  # the grasp and its pre-grasp
+            motions.solve_ik(m, RigidTransform(motions.R_WG_DOWN_Y, p + [0, 0, dz]), q)

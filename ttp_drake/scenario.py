@@ -10,7 +10,7 @@ default:
   random_dishes: {count: 0, seed: 0}
   dishwasher: {door_rad: 0.0, top_rack_m: 0.0, bottom_rack_m: 0.0}
   cameras: [...]            # pydrake CameraConfig, one per camera, named camera0..2
-  plant: {time_step: 0.002, discrete_contact_approximation: lagged}
+  plant: {time_step: 0.004, discrete_contact_approximation: lagged}
 ```
 A misspelt key, an unknown category or an out-of-range joint is a `UserError` that names
 the file, the key and the value.
@@ -88,7 +88,7 @@ class Scenario:
     cameras: list[CameraConfig] = field(default_factory=list)
     plant: MultibodyPlantConfig = field(
         default_factory=lambda: MultibodyPlantConfig(
-            time_step=0.002, contact_model="point", discrete_contact_approximation="lagged"
+            time_step=0.004, contact_model="point", discrete_contact_approximation="lagged"
         )
     )
     hardware: bool = False
