@@ -14,6 +14,11 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--resume", action="store_true", help="continue from the checkpoint's trainer state")
     p.add_argument("--config", help="YAML with model: and train: sections (default: the paper's sizes "
                                     "and recipe)")
+    p.add_argument("--generate", metavar="PREFERENCES", help="first generate fresh expert sessions for "
+                   "these preferences into --data (as `ttp-drake generate`), then train")
+    p.add_argument("--sessions-per-preference", type=int, default=20, help="with --generate")
+    p.add_argument("--seed", type=int, default=0, help="with --generate: the generator's seed")
+    p.add_argument("--workers", type=int, default=1, help="with --generate: generator processes")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 

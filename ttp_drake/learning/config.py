@@ -25,6 +25,7 @@ CHOICES: dict[str, tuple[str, ...]] = {
     "category_encoding": ("fourier", "mlp", "onehot"),
     "pose_encoding": ("fourier", "mlp"),
     "timestep_encoding": ("learned", "fourier", "none"),
+    "situation_timestep": ("step", "now"),
     "optimizer": ("sgd", "adamw", "adam"),
     "val_split": ("auto", "preferences", "sessions"),
     "pick_target": ("category", "instance"),
@@ -44,6 +45,9 @@ class ModelConfig:
     pose_encoding: str = "fourier"
     timestep_encoding: str = "learned"
     max_timestep: int = 64
+    # The situation's tokens carry the episode's step ("step"), or all the same "now" stamp
+    # (the last timestep embedding), so that only the prompt's order is encoded in time.
+    situation_timestep: str = "step"
     num_layers: int = 2
     num_heads: int = 2
     ff_dim: int = 512

@@ -15,6 +15,7 @@ token's output and every token's output; tokens that are not choosable get -inf.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -80,15 +81,16 @@ class TimestepEncoding(nn.Module):
             half = dim // 2
             self.register_buffer(
                 "freqs", torch.exp(-math.log(4.0 * max_timestep) * torch.arange(half) / max(half, 1)))
-            self.proj = nn.Linear(2 * half, dim)
+            self.proj = nn.Linear(2 * half + 1, dim)  # + the raw t / max_timestep
 
     def forward(self, t: Tensor) -> Tensor:  # (...,) long -> (..., dim)
         t = t.clamp(0, self.max_t - 1)
         if self.kind == "learned":
             return self.emb(t)
         if self.kind == "fourier":
-            a = t.unsqueeze(-1).float() * self.freqs
-            return self.proj(torch.cat([a.sin(), a.cos()], -1))
+            tf = t.unsqueeze(-1).float()
+            a = tf * self.freqs
+            return self.proj(torch.cat([a.sin(), a.cos(), tf / self.max_t], -1))
         return torch.zeros(*t.shape, self.dim, device=t.device)
 
 
@@ -196,6 +198,8 @@ class TTP(nn.Module):
 
     def decode(self, memory: Tensor, memory_valid: Tensor, s: TokenBatch) -> Tensor:
         """memory (N, S, d) per decision, decisions (N, L) -> logits (N, L)."""
+        if self.cfg.situation_timestep == "now":
+            s = dataclasses.replace(s, timestep=torch.full_like(s.timestep, self.cfg.max_timestep - 1))
         x = self.embed(s)
         h = self.decoder(x, memory, tgt_mask=attention_mask(s.valid, s.timestep, self.cfg.num_heads),
                          memory_key_padding_mask=~memory_valid)

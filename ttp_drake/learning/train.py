@@ -358,6 +358,18 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def run(args) -> int:
     cfg = load_config(args.config)
+    if getattr(args, "generate", None) and int(os.environ.get("WORLD_SIZE", "1")) > 1:
+        raise UserError("--generate: run the generator before torchrun, not inside it")
+    if getattr(args, "generate", None):
+        from ttp_drake.task import preferences as prefs
+        from ttp_drake.task.generate import generate
+
+        if args.sessions_per_preference < 1:
+            raise UserError(f"--sessions-per-preference: {args.sessions_per_preference}: must be >= 1")
+        r = generate(args.data, prefs.load(args.generate), args.sessions_per_preference, "full",
+                     args.seed, args.workers, progress=not args.no_progress)
+        print(f"{r.written} sessions generated into {args.data} ({r.skipped} already there)")
+
     res = Trainer(args.data, args.out, cfg, resume=args.resume, progress=not args.no_progress,
                   config_given=args.config is not None).run()
     if int(os.environ.get("RANK", "0")) == 0:
