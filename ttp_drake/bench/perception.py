@@ -145,6 +145,29 @@ def random_scene(rng, n: int, views):
     return q, dishes
 
 
+def touching_pairs(dishes, gap_m: float = 0.003) -> int:
+    """Pairs of counter dishes whose footprints (yaw a multiple of 90 degrees) are within gap_m."""
+    from ttp_drake.task.categories import category
+
+    boxes = []
+    for name, pose, where in dishes:
+        if where != "counter":
+            continue
+        hx, hy = category(name).footprint_half_m
+        yaw = 2 * math.atan2(pose[6], pose[3])
+        if abs(math.sin(yaw)) > 0.5:
+            hx, hy = hy, hx
+        boxes.append((pose[0] - hx, pose[0] + hx, pose[1] - hy, pose[1] + hy))
+    n = 0
+    for i in range(len(boxes)):
+        for j in range(i + 1, len(boxes)):
+            a, b = boxes[i], boxes[j]
+            dx = max(a[0] - b[1], b[0] - a[1], 0.0)
+            dy = max(a[2] - b[3], b[2] - a[3], 0.0)
+            n += math.hypot(dx, dy) <= gap_m
+    return n
+
+
 # --- depth noise -----------------------------------------------------------------------------
 def noisy_depth(depth: np.ndarray, rng, sigma_at_1m: float = 0.0015, edge_m: float = 0.01,
                 edge_dropout: float = 0.5, dropout: float = 0.005) -> np.ndarray:
@@ -233,7 +256,7 @@ def run(args) -> dict:
     rng = np.random.default_rng(args.seed)
     noise_rng = np.random.default_rng(args.seed + 1)
 
-    n_truth = n_det = n_match = n_correct = 0
+    n_truth = n_det = n_match = n_correct = n_touching = n_rack = 0
     errors, step_ms, cpu_ms, render_ms, confusions = [], [], [], [], {}
     for _scene in range(args.scenes):
         q, dishes = random_scene(rng, int(rng.integers(args.min_dishes, args.max_dishes + 1)), views)
@@ -264,6 +287,8 @@ def run(args) -> dict:
         cpu_ms.append(1000 * (c2 - c1))
         pairs = match(result.detections, dishes)
         n_truth += len(dishes)
+        n_touching += touching_pairs(dishes)
+        n_rack += sum(w != "counter" for _n, _p, w in dishes)
         n_det += len(result.detections)
         n_match += len(pairs)
         for i, j in pairs:
@@ -280,6 +305,8 @@ def run(args) -> dict:
         "stride": args.stride,
         "voxel_m": args.voxel_m,
         "dishes": n_truth,
+        "dishes_in_racks": n_rack,
+        "touching_pairs": n_touching,
         "category_accuracy": n_correct / max(n_match, 1),
         "detection_recall": n_match / max(n_truth, 1),
         "detection_precision": n_match / max(n_det, 1),
