@@ -54,7 +54,7 @@ from pydrake.geometry import (
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant
-from pydrake.multibody.tree import PdControllerGains
+from pydrake.multibody.tree import ModelInstanceIndex, PdControllerGains
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 from pydrake.systems.primitives import MatrixGain, StateInterpolatorWithDiscreteDerivative
 from pydrake.systems.sensors import RgbdSensor
@@ -219,11 +219,8 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
         vis.set_name("meshcat_visualizer")
     diagram = builder.Build()
     diagram.set_name("station")
-    _DISHES[id(plant)] = dishes
+    assert [d.name for d in station_dishes(diagram)] == [d.name for d in dishes]
     return diagram
-
-
-_DISHES: dict[int, list[DishInfo]] = {}
 
 
 def _add_cameras(builder, plant, scene_graph, scenario: Scenario) -> None:
@@ -256,8 +253,19 @@ def station_plant(station: Diagram) -> MultibodyPlant:
 
 
 def station_dishes(station: Diagram) -> list[DishInfo]:
-    """The dishes the station was built with, in spawn order."""
-    return list(_DISHES[id(station_plant(station))])
+    """The dishes the station was built with, in spawn order (their model instances are
+    named `dish<i>::<category>`; X_WO is the initial pose)."""
+    plant = station_plant(station)
+    out = []
+    for k in range(plant.num_model_instances()):
+        inst = ModelInstanceIndex(k)
+        name = plant.GetModelInstanceName(inst)
+        prefix, _, cat = name.partition("::")
+        if prefix.startswith(DISH_PREFIX) and prefix[len(DISH_PREFIX):].isdigit() and cat:
+            body = plant.GetBodyByName("body", inst)
+            out.append((int(prefix[len(DISH_PREFIX):]),
+                        DishInfo(name, cat, plant.GetDefaultFloatingBaseBodyPose(body))))
+    return [d for _, d in sorted(out, key=lambda x: x[0])]
 
 
 def make_meshcat(port: int | None = None) -> Meshcat:
