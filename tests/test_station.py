@@ -161,6 +161,10 @@ def _grasp_points(cat: str, c: np.ndarray):
         axis, r, z = c + [-hx + hy, 0, 0], hy - WALL_M / 2, c[2] + hz - 0.03
     elif cat == "glass":
         axis, r, z = c, min(hx, hy) - WALL_M / 2, c[2] + hz - 0.03
+    elif cat in ("small_bowl", "big_bowl"):
+        axis, r, z = c, min(hx, hy) - WALL_M / 2, c[2] + hz - 0.02
+    elif cat == "tray":
+        axis, r, z = c, hy - WALL_M / 2, c[2] + hz - 0.02
     else:  # plates: pinch the rim, fingertips above the plate's base
         axis, r, z = c, min(hx, hy) - WALL_M / 2 - 0.002, c[2] - hz + 0.016
     p = np.array([axis[0], axis[1] - r, z])
@@ -194,13 +198,17 @@ def _pick(cat: str, close: bool):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("cat", ["cup", "small_plate", "glass"])
+@pytest.mark.parametrize("cat", ["cup", "small_plate", "glass", "big_plate", "small_bowl",
+                                 "big_bowl", "tray"])
 def test_hand_lifts_and_holds(cat):
+    """A pinch on the wall (rim), a 10 cm lift, 2 s held."""
     z_rest, z0, z1, z2, width = _pick(cat, close=True)
     assert z0 == pytest.approx(z_rest, abs=0.01), "the dish was disturbed before the lift"
     assert 0.0 < width < 0.01, f"the fingers should pinch a 4 mm wall, width {width}"
-    # Plates droop a little about the pinch (their centre of mass is 7 cm away).
-    assert z1 - z_rest > (0.09 if cat != "small_plate" else 0.06), f"lifted only {z1 - z_rest:.3f} m"
+    # Plates and bowls swing down a little about the pinch (their centre of mass is 5 to 12 cm
+    # from it), so their centre rises less than the hand.
+    upright = cat in ("cup", "glass", "tray")
+    assert z1 - z_rest > (0.09 if upright else 0.05), f"lifted only {z1 - z_rest:.3f} m"
     assert abs(z2 - z1) < 0.005, f"slipped {z1 - z2:.4f} m while held 2 s"
 
 
@@ -453,3 +461,29 @@ def test_default_dishes_are_within_reach():
             p = np.array([c[0], c[1] - min(hx, hy) + WALL_M / 2, c[2] + hz - 0.02])
         for dz in (0.0, 0.12):  # the grasp and its pre-grasp
             motions.solve_ik(m, RigidTransform(motions.R_WG_DOWN_Y, p + [0, 0, dz]), q)
+
+
+def _non_loopback_ipv4() -> str | None:
+    import socket
+
+    try:
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+            s.connect(("192.0.2.1", 9))  # no packet is sent: this only picks a local address
+            ip = s.getsockname()[0]
+    except OSError:
+        return None
+    return None if ip.startswith("127.") else ip
+
+
+def test_meshcat_listens_on_loopback_only():
+    import socket
+
+    meshcat = make_meshcat()
+    port = meshcat.port()
+    with socket.create_connection(("127.0.0.1", port), timeout=2):
+        pass
+    ip = _non_loopback_ipv4()
+    if ip is None:
+        pytest.skip("no non-loopback interface to try")
+    with pytest.raises(OSError):
+        socket.create_connection((ip, port), timeout=2).close()
