@@ -12,7 +12,7 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.sensors import ImageDepth32F, ImageRgba8U
 
-from ttp_drake.scenario import DishSpawn, DishwasherInit, Scenario, load_scenario
+from ttp_drake.scenario import DishSpawn, DishwasherInit, RandomDishes, Scenario, load_scenario
 from ttp_drake.scene import motions
 from ttp_drake.scene.dishes import WALL_M
 from ttp_drake.scene.images import depth_array, depth_to_points_W
@@ -487,3 +487,24 @@ def test_meshcat_listens_on_loopback_only():
         pytest.skip("no non-loopback interface to try")
     with pytest.raises(OSError):
         socket.create_connection((ip, port), timeout=2).close()
+
+
+@pytest.mark.slow
+def test_random_counter_layout_from_the_scenario_rests():
+    s = Scenario(random_dishes=RandomDishes(count=8, seed=3))
+    station, sim, ctx = _sim(s)
+    dishes = station_dishes(station)
+    assert len(dishes) == 8
+    start = dish_poses(station, ctx)
+    c = layout.COUNTER
+    for X in start.values():
+        x, y, _ = X.translation()
+        assert c.x_min < x < c.x_max and c.y_min < y < c.y_max
+    sim.AdvanceTo(1.0)
+    end = dish_poses(station, ctx)
+    for name, X in start.items():
+        assert np.linalg.norm(end[name].translation() - X.translation()) < 0.002, name
+    # The same seed gives the same layout.
+    again = station_dishes(MakeStation(s))
+    assert [(d.category, tuple(d.X_WO.translation())) for d in again] == [
+        (d.category, tuple(d.X_WO.translation())) for d in dishes]
