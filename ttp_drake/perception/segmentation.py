@@ -36,7 +36,7 @@ class SegmentationConfig:
     max_offset_m: float = 0.02
     dbscan_eps_m: float = 0.012
     dbscan_min_points: int = 6
-    min_points: int = 60  # a dish at 4 mm voxels has hundreds; fewer is a stray fragment
+    min_points: int = 60  # a dish at 5 mm voxels has hundreds; fewer is a stray fragment
     max_extent_m: float = 0.34  # a piece longer than any dish (a tray is 0.276 m) and its slack
     max_group_m: float = 0.80  # a cluster longer than three big plates is not dishes
     split_slack_m: float = 0.03  # split when longer than the category's footprint plus this
@@ -245,7 +245,7 @@ def _not_taller_than(label: int, in_rack: bool, z: np.ndarray, support_z_m: floa
 def segment(xyz: np.ndarray, rgb: np.ndarray, area_index: np.ndarray,
             areas: dict, area_names: tuple[str, ...], labeller,
             cfg: SegmentationConfig = SegmentationConfig()) -> Segmentation:
-    """Planes out, clusters per colour label and area, nested parts merged, split, filter.
+    """Planes out, clusters per colour label and area, fragments merged, split, filter.
 
     xyz (N, 3) world points, rgb (N, 3), area_index (N,) index into `area_names`; `areas` maps
     a name to its `fusion.WorkArea`; `labeller(rgb) -> labels` (`classify.colour_labels`)
