@@ -89,3 +89,20 @@ def test_min_area_rect_of_a_turned_unevenly_sampled_rectangle():
     rect_R, ext = seg.min_area_rect(pts @ R.T)
     assert np.allclose(ext, [0.276, 0.202], atol=0.003)
     assert abs(abs(rect_R[:, 0] @ R[:, 0]) - 1) < 1e-3  # long axis found
+
+
+def test_split_two_trays_offset_from_each_other():
+    tray = plane_points((-0.138, 0.138), (-0.101, 0.101), 0, 0.005)[:, :2]  # turned a quarter
+    xy = np.vstack([tray + [0.308, 0.96], tray + [0.601, 1.015]])  # 1.7 cm apart, offset 5.5 cm
+    parts = seg.split_oversized(xy, CATEGORY_NAMES.index("tray"), False, 0.03)
+    centres = sorted(tuple(np.round(xy[p].mean(axis=0), 2)) for p in parts)
+    assert len(parts) == 2 and np.allclose(centres, [(0.31, 0.96), (0.60, 1.02)], atol=0.011)
+
+
+def test_kmeans_separates_blobs_deterministically():
+    a = plane_points((0, 0.1), (0, 0.1), 0, 0.01)[:, :2]
+    xy = np.vstack([a, a + [0.3, 0.0], a + [0.0, 0.3]])
+    labels = seg.kmeans_xy(xy, 3)
+    n = len(a)
+    assert all(len(set(labels[i * n:(i + 1) * n])) == 1 for i in range(3)) and len(set(labels)) == 3
+    assert np.array_equal(labels, seg.kmeans_xy(xy, 3))

@@ -34,7 +34,6 @@ from ttp_drake.perception.fusion import WORK_AREA_NAMES, Cloud, work_areas
 from ttp_drake.perception.segmentation import (
     Rejected,
     SegmentationConfig,
-    extent_along_axes,
     min_area_rect,
     segment,
 )
@@ -53,7 +52,7 @@ class Detection:
     area: str  # counter, top, bottom or sink
     points: int
     median_rgb: np.ndarray  # (3,)
-    extents_m: np.ndarray  # measured: footprint in the yaw frame (x, y) and height
+    extents_m: np.ndarray  # measured: the footprint's smallest rectangle (long, short), height
     mean_W: np.ndarray  # mean of the points, for comparison
     reason: str = ""  # why the category is unknown
 
@@ -109,7 +108,7 @@ def estimate_pose(category: str, xyz: np.ndarray, support_z_m: float, in_rack: b
         yaw = estimate_yaw(category, xyz[:, :2]) if known else 0.0
         q = yaw_quaternion(yaw)
     p_xy = midrange_xy(xyz[:, :2], yaw)
-    if category == "cup" and not in_rack:
+    if category == "cup":
         # The handle's tip is a few points that a percentile trims; the back of the round
         # body is well seen, and the box reaches the cup's half length beyond it.
         Rc = np.array([[math.cos(yaw), -math.sin(yaw)], [math.sin(yaw), math.cos(yaw)]])
@@ -117,8 +116,7 @@ def estimate_pose(category: str, xyz: np.ndarray, support_z_m: float, in_rack: b
         u = np.percentile(local[:, 0], 1.0) + classify.standing_extents_m("cup", False)[0] / 2
         v = 0.5 * sum(np.percentile(local[:, 1], [1.0, 99.0]))
         p_xy = Rc @ np.array([u, v])
-    R = np.array([[math.cos(yaw), -math.sin(yaw)], [math.sin(yaw), math.cos(yaw)]])
-    footprint = extent_along_axes(xyz[:, :2], R, q=0.0)
+    footprint = min_area_rect(xyz[:, :2])[1]  # long, short: the size check needs no yaw
     top = float(np.percentile(xyz[:, 2], 99.0))
     height = top - support_z_m
     if known:

@@ -181,10 +181,39 @@ def _footprint_m(label: int, in_rack: bool) -> tuple[float, float]:
     return float(e[0]), float(e[1])
 
 
+def kmeans_xy(xy: np.ndarray, k: int, iterations: int = 25) -> np.ndarray:
+    """k-means labels (N,) of points (N, 2), started from k farthest points (deterministic)."""
+    xy = np.asarray(xy, dtype=float)
+    centres = [xy[np.argmax(np.sum((xy - xy.mean(axis=0)) ** 2, axis=1))]]
+    for _ in range(1, k):
+        d = np.min([np.sum((xy - c) ** 2, axis=1) for c in centres], axis=0)
+        centres.append(xy[np.argmax(d)])
+    centres = np.array(centres)
+    labels = np.zeros(len(xy), dtype=np.int64)
+    for it in range(iterations):
+        new = np.argmin(np.sum((xy[:, None, :] - centres[None]) ** 2, axis=-1), axis=1)
+        if it and np.array_equal(new, labels):
+            break
+        labels = new
+        for j in range(k):
+            if np.any(labels == j):
+                centres[j] = xy[labels == j].mean(axis=0)
+    return labels
+
+
+def _fit_cost(xy: np.ndarray, pieces: list[np.ndarray], L: float, W: float) -> float:
+    """Mean over pieces of how far each piece's smallest rectangle is from one dish's footprint."""
+    if not pieces or any(len(p) < 3 for p in pieces):
+        return np.inf
+    return float(np.mean([np.abs(min_area_rect(xy[p])[1] - [L, W]).sum() for p in pieces]))
+
+
 def split_oversized(xy: np.ndarray, label: int, in_rack: bool, slack_m: float) -> list[np.ndarray]:
     """Index arrays of the pieces of a cluster: one when it fits its category's footprint
-    (plus `slack_m`), else cut into the grid of equal cells whose size best matches the
-    footprint, in either orientation (same-colour dishes touching in a row or a block)."""
+    (plus `slack_m`); else, of the partitions into as many dishes as its extents hold (either
+    orientation of the footprint), the one whose pieces best fit one footprint each: equal
+    cells of its bounding rectangle (dishes touching in a row or a block; right for rings,
+    where k-means drifts) or k-means (dishes touching offset from each other)."""
     idx = np.arange(len(xy))
     if len(xy) < 8:
         return [idx]
@@ -192,46 +221,56 @@ def split_oversized(xy: np.ndarray, label: int, in_rack: bool, slack_m: float) -
     L, W = _footprint_m(label, in_rack)
     if length <= L + slack_m and width <= max(W, 0.5 * L) + slack_m:
         return [idx]
-    best = None
+    best_cost, best = np.inf, [idx]
     for a, b in ((L, W), (W, L)):
         n_a = max(1, int(round(length / a)))
         n_b = max(1, int(round(width / b)))
-        cost = abs(length / n_a - a) + abs(width / n_b - b)
-        if best is None or cost < best[0]:
-            best = (cost, n_a, n_b)
-    _, n_long, n_wide = best
-    if n_long * n_wide == 1:
-        return [idx]
-    labels = grid_partition(xy, n_long, n_wide)
-    return [idx[labels == k] for k in range(n_long * n_wide) if np.any(labels == k)]
+        if n_a * n_b == 1:
+            n_a = 2
+        grid = grid_partition(xy, n_a, n_b)
+        km = kmeans_xy(xy, n_a * n_b)
+        for labels in (grid, km):
+            pieces = [idx[labels == j] for j in range(n_a * n_b) if np.any(labels == j)]
+            cost = _fit_cost(xy, pieces, L, W)
+            if cost < best_cost:
+                best_cost, best = cost, pieces
+    return best
 
 
 def merge_fragments(xy_parts: list[np.ndarray], label: int, in_rack: bool, gap_m: float = 0.03,
-                    slack_m: float = 0.02) -> list[list[int]]:
-    """Groups of parts (each (N_i, 2) points) of one colour to merge: a part joins a larger one
-    when their boxes are within `gap_m` of each other and together they still fit one dish
-    of the category (a bowl's floor seen apart from its wall, a cup's handle seen apart from
-    its body). Two dishes touching do not fit one dish, so they stay apart."""
+                    slack_m: float = 0.03) -> list[list[int]]:
+    """Groups of parts (each (N_i, 2) points) of one colour to merge: two groups join when
+    their boxes are within `gap_m` of each other and together they still fit one dish of the
+    category, until no pair does (a bowl's floor seen apart from its wall, a cup's handle apart
+    from its body, a tray's walls with the pieces of its floor). Two dishes touching do not
+    fit one dish, so they stay apart."""
     L, W = _footprint_m(label, in_rack)
-    boxes = [[p.min(axis=0), p.max(axis=0)] for p in xy_parts]
-    order = sorted(range(len(xy_parts)), key=lambda i: -len(xy_parts[i]))
-    groups: list[list[int]] = []
-    gboxes: list[list[np.ndarray]] = []
-    for i in order:
-        lo, hi = boxes[i]
-        for g, (glo, ghi) in enumerate(gboxes):
-            gap = np.maximum(np.maximum(glo - hi, lo - ghi), 0.0)
-            if np.linalg.norm(gap) > gap_m:
-                continue
-            pts = np.vstack([xy_parts[k] for k in groups[g]] + [xy_parts[i]])
-            length, width = min_area_rect(pts)[1]
-            if length <= L + slack_m and width <= W + slack_m:
-                groups[g].append(i)
-                gboxes[g] = [np.minimum(glo, lo), np.maximum(ghi, hi)]
+    groups = [[i] for i in sorted(range(len(xy_parts)), key=lambda i: -len(xy_parts[i]))]
+    pts = [xy_parts[g[0]] for g in groups]
+    boxes = [(p.min(axis=0), p.max(axis=0)) for p in pts]
+    merged = True
+    while merged:
+        merged = False
+        for a in range(len(groups)):
+            for b in range(a + 1, len(groups)):
+                (alo, ahi), (blo, bhi) = boxes[a], boxes[b]
+                gap = np.maximum(np.maximum(alo - bhi, blo - ahi), 0.0)
+                if np.linalg.norm(gap) > gap_m:
+                    continue
+                if np.any(np.maximum(ahi, bhi) - np.minimum(alo, blo) > np.hypot(L, W) + slack_m):
+                    continue  # wider than the dish's diagonal in an axis: cannot fit, skip the hull
+                union = np.vstack([pts[a], pts[b]])
+                length, width = min_area_rect(union)[1]
+                if length <= L + slack_m and width <= W + slack_m:
+                    groups[a] += groups.pop(b)
+                    pts[a] = union
+                    pts.pop(b)
+                    boxes[a] = (np.minimum(alo, blo), np.maximum(ahi, bhi))
+                    boxes.pop(b)
+                    merged = True
+                    break
+            if merged:
                 break
-        else:
-            groups.append([i])
-            gboxes.append([lo, hi])
     return groups
 
 
