@@ -58,7 +58,8 @@ def test_exported_ports():
     assert set(ins) == {"panda.position", "hand.position"}
     assert ins["panda.position"].size() == 7 and ins["hand.position"].size() == 1
     sizes = {"panda.position_measured": 7, "panda.velocity_estimated": 7,
-             "panda.state_estimated": 14, "hand.state": 2, "dishwasher.state": 6}
+             "panda.state_estimated": 14, "panda.torque_commanded": 7, "hand.state": 2,
+             "hand.force": 1, "dishwasher.state": 6}
     for name, n in sizes.items():
         assert outs[name].size() == n, name
     for i in range(3):
@@ -194,6 +195,11 @@ def _pick(cat: str, close: bool):
     motions.run_waypoints(sim, station, [W(4.7, q_up, w), W(6.7, q_up, w)])
     z2 = dish_poses(station, ctx)[name].translation()[2]
     width = station.GetOutputPort("hand.state").Eval(ctx)[0]
+    force = -station.GetOutputPort("hand.force").Eval(ctx)[0]
+    if close:  # squeezing, at most at the limit (a 4 mm wall sinks into the pads)
+        assert 5.0 < force <= s.panda.hand_force_N + 1e-6, force
+    else:
+        assert force == pytest.approx(0.0, abs=1e-6), force
     return c[2], z0, z1, z2, width
 
 
@@ -349,10 +355,12 @@ def test_meshcat_recording_renders_in_headless_chromium(tmp_path):
 @pytest.mark.slow
 @pytest.mark.parametrize("rack, pitch_deg", [("top", 0.0), ("bottom", 15.0)])
 def test_hand_pulls_a_rack_out_by_its_handle(rack, pitch_deg):
-    """Fingers closing across the handle bar, the hand pulls straight back 40 cm."""
+    """Fingers closing across the handle bar (a firm 60 N grip), the hand pulls straight back
+    40 cm."""
     from ttp_drake.scene.dishwasher import RACK_HANDLE_GAP_M, RACK_WIRE_M
 
     s = Scenario(dishwasher=DishwasherInit(door_rad=layout.DISHWASHER.door_open_rad))
+    s.panda.hand_force_N = 60.0
     station, sim, ctx = _sim(s)
     m = motions.arm_model()
     r = layout.rack(rack)

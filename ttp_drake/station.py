@@ -26,7 +26,9 @@ the SAP solver) towards the desired state on the plant's per-instance input port
     - panda.position_measured
     - panda.velocity_estimated
     - panda.state_estimated
+    - panda.torque_commanded
     - hand.state
+    - hand.force
     - dishwasher.state
     - camera0.rgb_image
     - camera0.depth_image
@@ -64,7 +66,7 @@ from ttp_drake.scene import panda
 from ttp_drake.scene.models import model_path
 from ttp_drake.task import layout
 
-HAND_KP = 4.0e4  # N/m: a finger 2 mm or more short of its target squeezes at the force limit
+HAND_KP = 2.0e5  # N/m: a finger 0.4 mm or more short of its target squeezes at the limit
 HAND_KD = 200.0  # N s/m
 DISH_PREFIX = "dish"
 
@@ -206,6 +208,11 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     )
     builder.Connect(plant.get_state_output_port(hand), fingers_to_width.get_input_port())
     builder.ExportOutput(fingers_to_width.get_output_port(), "hand.state")  # [width, d width/dt]
+    # The motor's force is split between the two pads: each squeezes with half of it.
+    squeeze = builder.AddNamedSystem("hand.squeeze", MatrixGain(np.array([[0.5]])))
+    builder.Connect(plant.get_net_actuation_output_port(hand), squeeze.get_input_port())
+    builder.ExportOutput(squeeze.get_output_port(), "hand.force")  # N, > 0 closing
+    builder.ExportOutput(plant.get_net_actuation_output_port(arm), "panda.torque_commanded")
     builder.ExportOutput(plant.get_state_output_port(dishwasher), "dishwasher.state")
 
     _add_cameras(builder, plant, scene_graph, scenario)

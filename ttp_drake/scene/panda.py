@@ -41,6 +41,10 @@ FINGER_MASS_KG = 0.015
 FINGER_MAX_M = 0.04
 FINGER_EFFORT_N = 70.0  # Franka hand: 70 N continuous grasping force (each pad's squeeze)
 FINGER_SPEED_M_S = 0.1
+# Drive damping per finger (N s/m): squeezing 40 N a pad (80 N from the motor, two damped
+# fingers) the fingers close at 0.1 m/s, as the real hand does; slow enough that a pad never
+# steps through a 4 mm dish wall in one time step.
+FINGER_DAMPING = 400.0
 PAD_SIZE_M = (0.020, 0.008, 0.050)  # x (across the finger), y (thickness), z (along the finger)
 PAD_MU = 1.2
 PALM_HEIGHT_M = 0.0584  # finger roots below the flange-side face of the hand
@@ -166,7 +170,7 @@ def panda_hand_sdf() -> str:
         effort = 2 * FINGER_EFFORT_N if side > 0 else 0.0
         joint = _joint(f"{name.replace('finger', '_finger')}_joint", "prismatic", "panda_hand",
                        name, f"0 {side} 0", 0.0, FINGER_MAX_M, effort, FINGER_SPEED_M_S,
-                       damping=1.0)
+                       damping=FINGER_DAMPING)
         if side < 0:
             joint = joint.replace(
                 "</joint>",

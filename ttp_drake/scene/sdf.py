@@ -14,6 +14,11 @@ import numpy as np
 
 Vec3 = tuple[float, float, float]
 
+# Point-contact stiffness of every surface we model (two in contact act in series: 5e5 N/m):
+# a 40 N squeeze sinks a pad 0.1 mm into a 4 mm dish wall. Drake's default, estimated from
+# the plant's masses, is soft enough here for pads to sink through most of such a wall.
+POINT_STIFFNESS_N_M = 1.0e6
+
 
 @dataclass(frozen=True)
 class Part:
@@ -141,7 +146,9 @@ def link_sdf(link: Link, indent: str = "    ") -> str:
             if p.mu is not None:
                 props = (
                     f"<drake:proximity_properties><drake:mu_dynamic>{_f(p.mu)}</drake:mu_dynamic>"
-                    f"<drake:mu_static>{_f(p.mu)}</drake:mu_static></drake:proximity_properties>"
+                    f"<drake:mu_static>{_f(p.mu)}</drake:mu_static>"
+                    f"<drake:point_contact_stiffness>{_f(POINT_STIFFNESS_N_M)}"
+                    f"</drake:point_contact_stiffness></drake:proximity_properties>"
                 )
             out.append(f'{i2}<collision name="{p.name}">{pose}{geom}{props}</collision>')
     out.append(f"{i1}</link>")

@@ -1,0 +1,22 @@
+# GNN-IL baseline (facts section 2): attention GNN over the instances, input 12 attributes +
+# a one-hot of the training preference (its size grows to the number of training
+# preferences; an unseen preference is all zeros), hidden 128, Adam lr 0.01, weight decay
+# 1e-3, batches of 32 decisions. Trained on the same sessions as the shipped TTP.
+model:
+  kind: gnn
+  gnn_hidden: 128
+  gnn_layers: 2
+train:
+  optimizer: adam
+  lr: 0.01
+  weight_decay: 0.001
+  grad_clip: 1.0
+  batch_pairs: 8
+  decisions_per_pair: 4
+  max_updates: 100000
+  max_minutes: 5
+  val_every: 250
+  val_pairs: 200
+  val_split: sessions
+  val_fraction: 0.05
+  threads: 1
