@@ -5,7 +5,9 @@ dish's top and the sides that face them, never its bottom, so the mean of the po
 appendix's estimator) is pulled towards the cameras and up towards the rim. We use instead:
 - horizontal: the mid-range of the points in the dish's own yaw frame, between the 1st and
   99th percentiles (robust to stray points, unbiased when the rim is seen all round, which
-  three cameras looking down on the work areas give);
+  three cameras looking down on the work areas give); for a cup, whose handle tip is a few
+  points a percentile trims, the back of its round body plus half the cup's length along
+  the yaw;
 - height: the support plane's height (fitted by RANSAC) plus the category's half height as
   the dish stands, since the bottom is hidden and the top is a thin rim. For an unknown
   category, the middle between the support and the highest point.
@@ -16,8 +18,7 @@ Orientation, where the category needs one (the rest are round: identity):
   direction from the centroid to the mean of the farthest 5 % of its points (the cup's
   body frame has the handle on +x);
 - tray: the long axis of the smallest rectangle around its footprint (the long side is the
-  body's y axis), a yaw
-  known up to a half turn, which a tray's symmetry makes irrelevant;
+  body's y axis), a yaw known up to a half turn, which a tray's symmetry makes irrelevant;
 - plates and trays in a rack stand on edge: the rack's on-edge orientation.
 """
 
