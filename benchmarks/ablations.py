@@ -25,12 +25,13 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 VARIANTS: dict[str, dict] = {
-    "base (Fourier bbox + Fourier pose + learned timestep + slots)": {},
+    "base (the shipped config)": {},
+    "no category-biased attention (slots only)": {"memory": "slots", "category_bias": False},
     "plain MLP encoders (no Fourier)": {"category_encoding": "mlp", "pose_encoding": "mlp"},
     "one-hot category instead of bbox": {"category_encoding": "onehot"},
     "timestep: none": {"timestep_encoding": "none"},
-    "timestep: Fourier": {"timestep_encoding": "fourier"},
-    "no slot attention": {"use_slots": False},
+    "timestep: learned": {"timestep_encoding": "learned"},
+    "no slot attention (prompt tokens only)": {"use_slots": False},
 }
 KEYS = ("val_category_accuracy", "packing_efficiency", "inverse_edit_distance", "temporal_efficiency",
         "category_accuracy")

@@ -87,7 +87,8 @@ def test_learned_policy_returns_probabilities(ckpt, cases):
 def test_evaluate_command_writes_the_report(ckpt, tmp_path):
     out = tmp_path / "r.json"
     rc = cli.main(["evaluate", "--checkpoint", str(ckpt), "--setting", "more_objects", "--num-preferences",
-                   "2", "--episodes", "1", "--baselines", "--json", str(out), "--no-progress", "--update-card"])
+                   "2", "--episodes", "1", "--baselines", "--json", str(out), "--no-progress", "--update-card",
+                   "--gnn-checkpoint", str(tmp_path / "no-gnn")])
     assert rc == 0
     rep = json.loads(out.read_text())
     for k in ("packing_efficiency", "inverse_edit_distance", "temporal_efficiency", "category_accuracy"):

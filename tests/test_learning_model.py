@@ -86,8 +86,8 @@ def test_prompt_encoder_is_causal(demo):
     seq2["pose"][last] += 0.3  # change only the last step of the demonstration
     b2 = T.collate([seq2])
     with torch.no_grad():
-        h1, _ = m.encode_prompt(b1)
-        h2, _ = m.encode_prompt(b2)
+        h1, _, _ = m.encode_prompt(b1)
+        h2, _, _ = m.encode_prompt(b2)
     assert torch.allclose(h1[0, ~torch.from_numpy(last)], h2[0, ~torch.from_numpy(last)], atol=1e-5)
     assert not torch.allclose(h1[0, torch.from_numpy(last)], h2[0, torch.from_numpy(last)])
 
@@ -140,3 +140,23 @@ def test_gnn_baseline_uses_the_one_hot_preference(demo):
         unknown = g(None, b, idx, torch.tensor([-1]))
     assert not torch.allclose(a[b.choosable], c[b.choosable])
     assert torch.isfinite(unknown[b.choosable]).all()
+
+
+def test_category_bias_favours_prompt_tokens_of_the_same_bounding_box(demo):
+    torch.manual_seed(0)
+    cfg = ModelConfig(**{**SMALL.__dict__, "memory": "slots+tokens", "category_bias": True})
+    m = M.TTP(cfg).eval()
+    prompt = T.collate([T.prompt_seq(demo)])
+    mem, valid, ext = m.encode_prompt(prompt)
+    assert mem.shape[1] == cfg.num_slots + prompt.marker.shape[1]
+    assert torch.isnan(ext[0, : cfg.num_slots]).all()  # slots have no bounding box
+    s = T.collate([T.decision_seqs(demo.steps[2])[0]])
+    bias = m._memory_bias(ext, s).view(1, cfg.num_heads, s.marker.shape[1], -1)
+    assert (bias[..., : cfg.num_slots] == 0).all()
+    same = torch.isclose(s.extents[0].unsqueeze(1), ext[0, cfg.num_slots:].unsqueeze(0)).all(-1)
+    tok = bias[0, 0, :, cfg.num_slots:]
+    assert torch.allclose(tok[same], torch.full_like(tok[same], 4.0))
+    assert (tok[~same] < 4.0).all()
+    with torch.no_grad():
+        logits = m(prompt, s, torch.zeros(1, dtype=torch.long))
+    assert torch.isfinite(logits[s.choosable]).all()

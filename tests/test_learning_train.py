@@ -139,3 +139,29 @@ def test_ddp_two_processes_train_the_same_model(data, tmp_path):
     b = torch.load(single / "trainer_state.pt", weights_only=True)["model"]
     for k in a:
         assert torch.allclose(a[k], b[k], atol=1e-4), k
+
+
+def test_train_command_generates_fresh_data_and_trains(tmp_path, capsys):
+    from ttp_drake import cli
+    from ttp_drake.task import preferences
+
+    prefs = tmp_path / "p.yaml"
+    prefs.write_text(preferences.dump(list(preferences.training(2))))
+    cfg = _write_cfg(tmp_path / "c.yaml", max_updates=4, val_every=2)
+    rc = cli.main(["train", "--generate", str(prefs), "--sessions-per-preference", "3", "--data",
+                   str(tmp_path / "data"), "--out", str(tmp_path / "ck"), "--config", str(cfg), "--no-progress"])
+    assert rc == 0
+    assert len(list((tmp_path / "data").glob("*/sess_*.json"))) == 6
+    assert "trained 4 updates" in capsys.readouterr().out
+    card = json.loads((tmp_path / "ck" / "card.json").read_text())
+    assert card["data"]["sessions"] == 6 and card["training"]["updates"] == 4
+
+
+def test_bad_config_file_exits_2_naming_the_key(tmp_path, capsys, data):
+    from ttp_drake import cli
+
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("train: {optimiser: sgd}\n")
+    assert cli.main(["train", "--data", str(data), "--out", str(tmp_path / "o"), "--config", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert "train.optimiser" in err and str(bad) in err

@@ -1,8 +1,13 @@
 # The shipped TTP checkpoint's model and training config (`ttp-drake train --config`).
 # Smaller than the paper's 256-wide model so that it trains on 2 CPU cores in under 30 min:
 # instance embedding 64 = category 16 + pose 24 + timestep 16 + marker 8, 2 layers, 2 heads,
-# feed-forward 128, slot attention 50 slots x 3 iterations as in the paper. The paper's SGD
-# recipe (the default of `ttp-drake train`) learned too slowly on CPU; this uses AdamW.
+# feed-forward 128, slot attention 50 slots x 3 iterations as in the paper. The decoder
+# cross-attends to the slots and to the encoded prompt tokens, with a learned bonus on the
+# attention logits for prompt tokens of the same bounding box (category_bias): without it,
+# every variant tried (slots or not, learned or Fourier timestep, 64 or 128 wide) plateaued
+# at ~0.80-0.84 validation category accuracy, using the prompt only for rack membership,
+# not for the order. The paper's SGD recipe (the default of `ttp-drake train`) learned too
+# slowly on CPU; this uses AdamW.
 model:
   kind: ttp
   category_dim: 16
@@ -14,6 +19,8 @@ model:
   use_slots: true
   num_slots: 50
   slot_iters: 3
+  memory: slots+tokens
+  category_bias: true
 train:
   optimizer: adamw
   lr: 0.002
@@ -24,7 +31,7 @@ train:
   batch_pairs: 32
   decisions_per_pair: 4
   max_updates: 100000
-  max_minutes: 25
+  max_minutes: 18
   val_every: 250
   val_pairs: 200
   patience: 100

@@ -33,7 +33,8 @@ def add_evaluate_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", metavar="OUT", help="write the report as one JSON object")
     p.add_argument("--baselines", action="store_true",
                    help="also roll out the expert, random-feasible and GNN-IL policies")
-    p.add_argument("--gnn-checkpoint", default="models/gnn_il", help="GNN-IL checkpoint for --baselines")
+    p.add_argument("--gnn-checkpoint", default="models/ttp/baselines/gnn_il",
+                   help="GNN-IL checkpoint for --baselines (skipped if absent)")
     p.add_argument("--update-card", action="store_true",
                    help="record the results in the checkpoint's card.json and card.md")
     p.add_argument("--threads", type=int, default=1, help="torch threads")

@@ -26,6 +26,7 @@ CHOICES: dict[str, tuple[str, ...]] = {
     "pose_encoding": ("fourier", "mlp"),
     "timestep_encoding": ("learned", "fourier", "none"),
     "situation_timestep": ("step", "now"),
+    "memory": ("slots", "slots+tokens"),
     "optimizer": ("sgd", "adamw", "adam"),
     "val_split": ("auto", "preferences", "sessions"),
     "pick_target": ("category", "instance"),
@@ -53,6 +54,11 @@ class ModelConfig:
     ff_dim: int = 512
     dropout: float = 0.0
     use_slots: bool = True
+    # What the situation decoder cross-attends to: the slots, or the slots and the prompt's
+    # encoded tokens (with `category_bias`, whose attention logits get a learned bonus for
+    # prompt tokens of similar bounding box: the instance-level match the slots blur).
+    memory: str = "slots"
+    category_bias: bool = False
     num_slots: int = 50
     slot_iters: int = 3
     # GNN baseline (facts section 2): 12 attributes + one-hot preference, hidden 128.

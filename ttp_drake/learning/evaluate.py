@@ -63,7 +63,7 @@ class LearnedPolicy:
                  vocabulary: Sequence[str] = ()):
         self.model, self.cfg, self.name = model.eval(), cfg, name
         self.vocab = {p: i for i, p in enumerate(vocabulary)}
-        self._cache: dict[int, tuple[Prompt, torch.Tensor, torch.Tensor]] = {}
+        self._cache: dict[int, tuple] = {}
 
     @classmethod
     def load(cls, ckpt: str | Path, name: str | None = None) -> LearnedPolicy:
@@ -76,18 +76,25 @@ class LearnedPolicy:
         if missing:
             if len(self._cache) > 4096:
                 self._cache.clear()
-            mem, valid = self.model.encode_prompt(collate([prompt_seq(p) for p in missing]))
+            enc = self.model.encode_prompt(collate([prompt_seq(p) for p in missing]))
             for i, p in enumerate(missing):
-                self._cache[id(p)] = (p, mem[i], valid[i])
-        return (torch.stack([self._cache[id(p)][1] for p in prompts]),
-                torch.stack([self._cache[id(p)][2] for p in prompts]))
+                self._cache[id(p)] = (p, *(e[i] for e in enc))
+        # prompts differ in length: pad the cached memories to the longest
+        S = max(self._cache[id(p)][1].shape[0] for p in prompts)
+
+        def pad(x, value):
+            return torch.nn.functional.pad(x, (0, 0) * (x.dim() - 1) + (0, S - x.shape[0]), value=value)
+
+        return (torch.stack([pad(self._cache[id(p)][1], 0.0) for p in prompts]),
+                torch.stack([pad(self._cache[id(p)][2], False) for p in prompts]),
+                torch.stack([pad(self._cache[id(p)][3], 0.0) for p in prompts]))
 
     def _logits(self, prompts: Sequence[Prompt], seqs) -> torch.Tensor:
         b = collate(seqs)
         idx = torch.arange(len(seqs))
         if self.cfg.kind == "ttp":
-            mem, valid = self._memory(prompts)
-            return self.model.decode(mem, valid, b)
+            mem, valid, ext = self._memory(prompts)
+            return self.model.decode(mem, valid, b, ext)
         pref = torch.tensor([self.vocab.get(p.preference.canonical_name, -1) if p.preference else -1
                              for p in prompts], dtype=torch.long)
         return self.model(None, b, idx, pref)
@@ -298,7 +305,7 @@ def evaluate(checkpoint: str | Path, setting: str, preferences_file: str | None 
     policies = [policy]
     if baselines:
         policies += [ExpertPolicy(), RandomFeasiblePolicy(seed)]
-        if gnn_checkpoint and Path(gnn_checkpoint).is_dir():
+        if gnn_checkpoint and (Path(gnn_checkpoint) / ck.MODEL_FILE).is_file():
             policies.append(LearnedPolicy.load(gnn_checkpoint, "gnn_il"))
     reports = {}
     for pol in tqdm(policies, desc=f"evaluating {setting}", disable=not progress, leave=False):

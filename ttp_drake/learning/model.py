@@ -186,29 +186,55 @@ class TTP(nn.Module):
                                          norm_first=True)
         self.decoder = nn.TransformerDecoder(dec, cfg.num_layers)
         self.pointer = PointerHead(d)
+        if cfg.category_bias:
+            # per head: bonus = scale * exp(-|extents difference|^2 / width^2)
+            self.bias_scale = nn.Parameter(torch.full((cfg.num_heads,), 4.0))
+            self.bias_width_m = 0.02
 
-    def encode_prompt(self, p: TokenBatch) -> tuple[Tensor, Tensor]:
-        """(B, Lp) prompt tokens -> memory (B, S, d) and its validity (B, S)."""
+    def encode_prompt(self, p: TokenBatch) -> tuple[Tensor, Tensor, Tensor]:
+        """(B, Lp) prompt tokens -> memory (B, S, d), its validity (B, S) and the extents of
+        its token part (B, S, 3; zeros for slots)."""
         x = self.embed(p)
         h = self.encoder(x, mask=attention_mask(p.valid, p.timestep, self.cfg.num_heads))
         if self.slots is None:
-            return h, p.valid
+            return h, p.valid, p.extents
         m = self.slots(h, p.valid)
-        return m, torch.ones(m.shape[:2], dtype=torch.bool, device=m.device)
+        ones = torch.ones(m.shape[:2], dtype=torch.bool, device=m.device)
+        if self.cfg.memory == "slots":
+            return m, ones, torch.zeros(*m.shape[:2], 3, device=m.device)
+        return (torch.cat([m, h], 1), torch.cat([ones, p.valid], 1),
+                torch.cat([torch.full((*m.shape[:2], 3), float("nan"), device=m.device), p.extents], 1))
 
-    def decode(self, memory: Tensor, memory_valid: Tensor, s: TokenBatch) -> Tensor:
+    def _memory_bias(self, mem_extents: Tensor, s: TokenBatch) -> Tensor | None:
+        """(N*heads, L, S) float bias on the cross-attention logits, or None."""
+        if not self.cfg.category_bias:
+            return None
+        d2 = (s.extents.unsqueeze(2) - mem_extents.unsqueeze(1)).pow(2).sum(-1)  # (N, L, S)
+        sim = torch.exp(-d2 / self.bias_width_m ** 2).nan_to_num(0.0)  # slots: no bonus
+        bias = self.bias_scale.view(1, -1, 1, 1) * sim.unsqueeze(1)  # (N, H, L, S)
+        return bias.flatten(0, 1)
+
+    def decode(self, memory: Tensor, memory_valid: Tensor, s: TokenBatch,
+               memory_extents: Tensor | None = None) -> Tensor:
         """memory (N, S, d) per decision, decisions (N, L) -> logits (N, L)."""
         if self.cfg.situation_timestep == "now":
             s = dataclasses.replace(s, timestep=torch.full_like(s.timestep, self.cfg.max_timestep - 1))
         x = self.embed(s)
-        h = self.decoder(x, memory, tgt_mask=attention_mask(s.valid, s.timestep, self.cfg.num_heads),
-                         memory_key_padding_mask=~memory_valid)
+        bias = None if memory_extents is None else self._memory_bias(memory_extents, s)
+        if bias is not None:  # padding of the memory as -inf in the same float mask
+            bias = bias.masked_fill(~memory_valid.repeat_interleave(self.cfg.num_heads, 0).unsqueeze(1),
+                                    float("-inf"))
+            h = self.decoder(x, memory, tgt_mask=attention_mask(s.valid, s.timestep, self.cfg.num_heads),
+                             memory_mask=bias)
+        else:
+            h = self.decoder(x, memory, tgt_mask=attention_mask(s.valid, s.timestep, self.cfg.num_heads),
+                             memory_key_padding_mask=~memory_valid)
         return self.pointer(h, s)
 
     def forward(self, prompt: TokenBatch, decisions: TokenBatch, pair_index: Tensor,
                 pref_index: Tensor | None = None) -> Tensor:
-        mem, mvalid = self.encode_prompt(prompt)
-        return self.decode(mem[pair_index], mvalid[pair_index], decisions)
+        mem, mvalid, mext = self.encode_prompt(prompt)
+        return self.decode(mem[pair_index], mvalid[pair_index], decisions, mext[pair_index])
 
 
 class GNN(nn.Module):
