@@ -516,3 +516,41 @@ def test_random_counter_layout_from_the_scenario_rests():
     again = station_dishes(MakeStation(s))
     assert [(d.category, tuple(d.X_WO.translation())) for d in again] == [
         (d.category, tuple(d.X_WO.translation())) for d in dishes]
+
+
+@pytest.mark.slow
+def test_cup_placed_at_a_rack_candidate_rests_there():
+    """Pick a cup from the counter, put it down at the top rack's first (back) candidate: it
+    stands upright where the task domain's pose says."""
+    cat = "cup"
+    hx, hy, hz = category(cat).half_extents_m
+    c = np.array([0.35, 0.45, layout.COUNTER_TOP_Z_M + hz])
+    s = Scenario(dishes=[_spawn(cat, c)],
+                 dishwasher=DishwasherInit(door_rad=layout.DISHWASHER.door_open_rad,
+                                           top_rack_m=layout.rack("top").travel_m))
+    station, sim, ctx = _sim(s)
+    m = motions.arm_model()
+    R = motions.R_WG_DOWN_Y
+    off = _grasp_points(cat, c) - c  # the pinch, relative to the cup's box centre
+    goal = layout.dish_in_rack_pose_W(layout.candidates("top", cat)[0], True)[:3]
+    q0 = np.array(s.panda.q0)
+    g = c + off
+    q_pre = motions.solve_ik(m, RigidTransform(R, g + [0, 0, 0.12]), q0)
+    q_g = motions.solve_ik(m, RigidTransform(R, g), q_pre)
+    lift = motions.straight_line(m, RigidTransform(R, g), RigidTransform(R, g + [0, 0, 0.15]),
+                                 q_g, 3.6, 4.6, 0.0)
+    above, low = goal + off + [0, 0, 0.15], goal + off + [0, 0, 0.01]
+    q_above = motions.solve_ik(m, RigidTransform(R, above), lift[-1].q)
+    down = motions.straight_line(m, RigidTransform(R, above), RigidTransform(R, low), q_above,
+                                 6.6, 7.6, 0.0)
+    up = motions.straight_line(m, RigidTransform(R, low), RigidTransform(R, above), down[-1].q,
+                               8.4, 9.4, 0.08)
+    motions.run_waypoints(
+        sim, station,
+        [W(0, q0, 0.08), W(1.5, q_pre, 0.08), W(2.5, q_g, 0.08), W(3.2, q_g, 0.0),
+         W(3.6, q_g, 0.0)] + lift[1:] + [W(6.6, q_above, 0.0)] + down[1:]
+        + [W(8.0, down[-1].q, 0.08), W(8.4, down[-1].q, 0.08)] + up[1:]
+        + [W(10.0, up[-1].q, 0.08)])
+    X = dish_poses(station, ctx)[station_dishes(station)[0].name]
+    assert np.linalg.norm(X.translation() - goal) < 0.01, (X.translation(), goal)
+    assert X.rotation().ToAngleAxis().angle() < 0.05, "upright"

@@ -88,9 +88,11 @@ DISHWASHER = DishwasherSpec(
 
 _RACK_DEPTH, _RACK_WIDTH = 0.50, 0.56
 _RACK_IN_X = DISHWASHER.front_x_m + 0.02 + _RACK_DEPTH / 2
+# Pulled out, a rack clears the tub entirely, so the hand can reach its back row from above.
+_RACK_TRAVEL = 0.52
 RACK_SPECS: dict[str, RackSpec] = {
-    "bottom": RackSpec("bottom", (_RACK_DEPTH, _RACK_WIDTH), 0.10, _RACK_IN_X, 0.45, 0.06),
-    "top": RackSpec("top", (_RACK_DEPTH, _RACK_WIDTH), 0.40, _RACK_IN_X, 0.45, 0.06),
+    "bottom": RackSpec("bottom", (_RACK_DEPTH, _RACK_WIDTH), 0.10, _RACK_IN_X, _RACK_TRAVEL, 0.06),
+    "top": RackSpec("top", (_RACK_DEPTH, _RACK_WIDTH), 0.40, _RACK_IN_X, _RACK_TRAVEL, 0.06),
 }
 
 
