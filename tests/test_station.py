@@ -554,3 +554,28 @@ def test_cup_placed_at_a_rack_candidate_rests_there():
     X = dish_poses(station, ctx)[station_dishes(station)[0].name]
     assert np.linalg.norm(X.translation() - goal) < 0.01, (X.translation(), goal)
     assert X.rotation().ToAngleAxis().angle() < 0.05, "upright"
+
+
+@pytest.mark.slow
+def test_every_rack_candidate_is_within_reach():
+    """The hand can be put top-down over the top centre of a dish at any placement candidate
+    of either pulled-out rack (some yaw of the hand; IK only)."""
+    from ttp_drake.task.categories import CATEGORY_NAMES
+
+    m = motions.arm_model()
+    q0 = np.array(Scenario().panda.q0)
+    missing = []
+    for rack in layout.RACKS:
+        for cat in CATEGORY_NAMES:
+            for cand in layout.candidates(rack, cat):
+                p = layout.dish_in_rack_pose_W(cand, True)[:3] + [0, 0, cand.half_extents_m[2]]
+                for yaw in (0.0, np.pi / 2, np.pi, -np.pi / 2):
+                    R = motions.R_WG_DOWN_Y @ RotationMatrix.MakeZRotation(yaw)
+                    try:
+                        motions.solve_ik(m, RigidTransform(R, p), q0)
+                        break
+                    except motions.IkFailed:
+                        continue
+                else:
+                    missing.append((rack, cat, cand.index))
+    assert not missing, missing
