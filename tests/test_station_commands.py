@@ -57,3 +57,13 @@ def test_bench_station_reports_realtime_factor(tmp_path):
     assert report["realtime_factor"] > 0 and report["build_s"] > 0
     assert report["decisions_rendered"] == 1 and report["cameras"] == 3
     assert report["max_dish_drift_m"] < 0.002
+
+
+@pytest.mark.slow
+def test_simulate_meshcat_serves_on_localhost(monkeypatch, capsys):
+    import io
+
+    monkeypatch.setattr("sys.stdin", io.StringIO(""))  # no one presses Enter: it returns
+    assert main(["simulate", "--duration", "0.05", "--meshcat"]) == 0
+    out = capsys.readouterr().out
+    assert "Meshcat: http://localhost:" in out
