@@ -2,6 +2,7 @@
 
 import textwrap
 
+import numpy as np
 import pytest
 
 from ttp_drake.errors import UserError
@@ -83,3 +84,26 @@ def test_scenario_from_string_with_pose_and_random_dishes():
 def test_default_file_is_where_the_docs_say():
     assert DEFAULT_SCENARIO_FILE.name == "default.yaml"
     assert DEFAULT_SCENARIO_FILE.parent.name == "diagrams"
+
+
+def test_dish_pose_in_a_rack_frame(tmp_path):
+    from ttp_drake.station import MakeStation, station_dishes
+
+    path = _write(tmp_path, """\
+        default:
+          dishwasher: {door_rad: 1.5707963, top_rack_m: 0.52}
+          dishes:
+          - category: cup
+            X_WO: {base_frame: top_rack, translation: [0.1, -0.2, 0.055]}
+        """)
+    s = load_scenario(path)
+    (d,) = station_dishes(MakeStation(s))
+    spec = layout.rack("top")
+    assert np.allclose(d.X_WO.translation(),
+                       [spec.center_in_x_m - 0.52 + 0.1, -0.2, spec.floor_z_m + 0.055])
+
+
+def test_unknown_base_frame(tmp_path):
+    path = _write(tmp_path, "default:\n  dishes:\n  - {category: cup, X_WO: {base_frame: sink}}\n")
+    with pytest.raises(UserError, match=r"dishes\[0\]\.X_WO\.base_frame: 'sink'"):
+        load_scenario(path)

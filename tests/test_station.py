@@ -421,7 +421,7 @@ def test_hand_opens_the_closed_door_by_its_handle():
     th_pull, q = 0.3, qb
     for i in range(1, 9):  # the grasp rides the door's rotation
         q = motions.solve_ik(m, X_WD(th_pull * i / 8) @ X_DG, q)
-        plan.append(W(3.8 + 2.0 * motions._smooth_time(i / 8), q, 0.0, smooth=False))
+        plan.append(W(3.8 + 2.0 * motions.smooth_time(i / 8), q, 0.0, smooth=False))
     X_rel = X_WD(th_pull) @ X_DG
     plan.append(W(6.3, q, 0.03))  # let go
     top_edge = X_WD(th_pull) @ np.array([0, 0, d.door_length_m])
@@ -440,7 +440,7 @@ def test_hand_opens_the_closed_door_by_its_handle():
     q, t = plan[-1].q, t + 4.7
     for i in range(1, 17):  # push along the arc, down to flat
         q = motions.solve_ik(m, on_inner_face(th_pull + (1.5 - th_pull) * i / 16), q)
-        plan.append(W(t + 3.0 * motions._smooth_time(i / 16), q, 0.0, smooth=False))
+        plan.append(W(t + 3.0 * motions.smooth_time(i / 16), q, 0.0, smooth=False))
     plan.append(W(t + 3.5, q, 0.0))
     seen = []
     motions.run_waypoints(

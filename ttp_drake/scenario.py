@@ -39,7 +39,9 @@ DEFAULT_SCENARIO_FILE = Path(__file__).resolve().parents[1] / "diagrams" / "defa
 @dataclass
 class DishSpawn:
     category: str = "cup"
-    X_WO: Transform = field(default_factory=Transform)  # pose of the dish's bounding-box centre
+    # Pose of the dish's bounding-box centre; base_frame: world (default), top_rack or
+    # bottom_rack (the centre of that rack's floor, wherever the dishwasher joints put it).
+    X_WO: Transform = field(default_factory=Transform)
 
 
 @dataclass
@@ -139,6 +141,9 @@ def validate(s: Scenario, where: str) -> None:
         if d.category not in CATEGORY_NAMES:
             raise field_error(where, f"dishes[{i}].category", d.category,
                               f"unknown category; known: {', '.join(CATEGORY_NAMES)}")
+        if (d.X_WO.base_frame or "world") not in ("world", "top_rack", "bottom_rack"):
+            raise field_error(where, f"dishes[{i}].X_WO.base_frame", d.X_WO.base_frame,
+                              "must be world, top_rack or bottom_rack")
     r = s.random_dishes
     if not 0 <= r.count <= 35:
         raise field_error(where, "random_dishes.count", r.count, "must be 0..35")

@@ -98,6 +98,22 @@ def dish_spawns(scenario: Scenario) -> list[DishSpawn]:
     return spawns
 
 
+SPAWN_FRAMES = ("world", "top_rack", "bottom_rack")
+
+
+def spawn_pose_W(spawn: DishSpawn, scenario: Scenario) -> RigidTransform:
+    """X_WO of a spawn whose pose may be given in a rack's frame (`base_frame: top_rack`: the
+    centre of that rack's floor, where the scenario's dishwasher joints put it)."""
+    X = spawn.X_WO.GetDeterministicValue()
+    frame = spawn.X_WO.base_frame or "world"
+    if frame == "world":
+        return X
+    rack_name = frame.removesuffix("_rack")
+    spec = layout.rack(rack_name)
+    out_m = getattr(scenario.dishwasher, f"{rack_name}_rack_m")
+    return RigidTransform([spec.center_in_x_m - out_m, 0.0, spec.floor_z_m]) @ X
+
+
 def AddStationModels(plant: MultibodyPlant, scenario: Scenario) -> list[DishInfo]:
     """Adds kitchen, dishwasher, Panda arm + hand and the dishes to an unfinalized plant."""
     parser = Parser(plant)
@@ -115,7 +131,7 @@ def AddStationModels(plant: MultibodyPlant, scenario: Scenario) -> list[DishInfo
         (inst,) = Parser(plant, f"{DISH_PREFIX}{i}").AddModels(
             str(model_path(f"dishes/{spawn.category}.sdf"))
         )
-        X_WO = spawn.X_WO.GetDeterministicValue()
+        X_WO = spawn_pose_W(spawn, scenario)
         plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName("body", inst), X_WO)
         dishes.append(DishInfo(plant.GetModelInstanceName(inst), spawn.category, X_WO))
 

@@ -145,11 +145,11 @@ def straight_line(model: ArmModel, X_start: RigidTransform, X_end: RigidTransfor
         s = i / n
         q = solve_ik(model, RigidTransform(X_end.rotation(), p0 + s * (p1 - p0)), q)
         # Invert the smoothstep so the path is followed with the smooth time law overall.
-        out.append(Waypoint(t_start + _smooth_time(s) * (t_end - t_start), q, width_m,
+        out.append(Waypoint(t_start + smooth_time(s) * (t_end - t_start), q, width_m,
                             smooth=False))
     return out
 
 
-def _smooth_time(s: float) -> float:
+def smooth_time(s: float) -> float:
     """u in [0, 1] with 3u^2 - 2u^3 = s (the time at which smoothstep reaches s)."""
     return 0.5 - np.sin(np.arcsin(1 - 2 * s) / 3)
