@@ -34,8 +34,12 @@ W = motions.Waypoint
 def _spawn(cat: str, xyz, yaw_deg: float = 0.0, quat=None) -> DishSpawn:
     t = Transform()
     t.translation = list(xyz)
-    if quat is not None:
-        t.set_rotation_quaternion(np.asarray(quat, float))  # w, x, y, z
+    if quat is not None:  # w, x, y, z
+        from pydrake.common.eigen_geometry import Quaternion
+        from pydrake.math import RollPitchYaw
+
+        q = np.asarray(quat, float)
+        t.set_rotation_rpy_deg(np.degrees(RollPitchYaw(Quaternion(q / np.linalg.norm(q))).vector()))
     else:
         t.set_rotation_rpy_deg([0.0, 0.0, yaw_deg])
     return DishSpawn(cat, t)
@@ -579,3 +583,17 @@ def test_every_rack_candidate_is_within_reach():
                 else:
                     missing.append((rack, cat, cand.index))
     assert not missing, missing
+
+
+@pytest.mark.slow
+def test_tray_stands_on_edge_at_its_rack_candidate():
+    """A tray at an on-edge candidate (layout.STAND_ON_EDGE) stays standing on its wall."""
+    cand = layout.candidates("bottom", "tray")[3]
+    p = layout.dish_in_rack_pose_W(cand, False)
+    station, sim, ctx = _sim(Scenario(dishes=[_spawn("tray", p[:3], quat=p[3:])]))
+    name = station_dishes(station)[0].name
+    X0 = dish_poses(station, ctx)[name]
+    sim.AdvanceTo(1.0)
+    X1 = dish_poses(station, ctx)[name]
+    assert np.linalg.norm(X1.translation() - X0.translation()) < 0.002
+    assert (X1.rotation().inverse() @ X0.rotation()).ToAngleAxis().angle() < 0.01
