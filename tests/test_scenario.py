@@ -107,3 +107,25 @@ def test_unknown_base_frame(tmp_path):
     path = _write(tmp_path, "default:\n  dishes:\n  - {category: cup, X_WO: {base_frame: sink}}\n")
     with pytest.raises(UserError, match=r"dishes\[0\]\.X_WO\.base_frame: 'sink'"):
         load_scenario(path)
+
+
+@pytest.mark.parametrize(
+    "body, key, value",
+    [
+        ("default:\n  random_dishes: {count: abc}\n", "random_dishes.count", "abc"),
+        ("default:\n  dishes:\n  - {category: cup, X_WO: {translation: [0, x, 0]}}\n",
+         "dishes[0].X_WO.translation[1]", "x"),
+    ],
+)
+def test_wrong_value_types_name_the_key(tmp_path, body, key, value):
+    path = _write(tmp_path, body)
+    with pytest.raises(UserError) as e:
+        load_scenario(path)
+    assert f"{path}[default]: {key}: {value!r}" in str(e.value)
+
+
+def test_yaml_syntax_error_is_one_line(tmp_path):
+    path = _write(tmp_path, "default:\n  dishes: [\n")
+    with pytest.raises(UserError) as e:
+        load_scenario(path)
+    assert str(path) in str(e.value) and "\n" not in str(e.value)

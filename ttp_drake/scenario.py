@@ -111,9 +111,41 @@ def load_scenario(filename: str | Path | None = None, scenario_name: str = "defa
         raise field_error(path, "<scenario name>", scenario_name,
                           f"no such scenario; the file has: {', '.join(_names(path))}") from None
     except Exception as e:  # yaml syntax errors and wrong value types
-        raise UserError(f"{path}: scenario {scenario_name!r}: {e}") from None
+        raise _load_error(path, scenario_name, e) from None
     validate(scenario, f"{path}[{scenario_name}]")
     return scenario
+
+
+def _load_error(path: Path, scenario_name: str, e: Exception) -> UserError:
+    """One line naming the file and, where it can be found, the key holding the bad value."""
+    import re
+
+    from pydrake.common.yaml import yaml_load_file
+
+    msg = " ".join(str(e).split())
+    try:
+        data = yaml_load_file(str(path)).get(scenario_name)
+    except Exception:
+        data = None
+    for literal in re.findall(r"'([^']*)'", msg):
+        key = _find_leaf(data, literal)
+        if key is not None:
+            return field_error(f"{path}[{scenario_name}]", key, literal, msg)
+    return UserError(f"{path}: scenario {scenario_name!r}: {msg}")
+
+
+def _find_leaf(node, literal: str, prefix: str = "") -> str | None:
+    if isinstance(node, dict):
+        items = ((f"{prefix}.{k}" if prefix else str(k), v) for k, v in node.items())
+    elif isinstance(node, list):
+        items = ((f"{prefix}[{i}]", v) for i, v in enumerate(node))
+    else:
+        return prefix if str(node) == literal and prefix else None
+    for key, value in items:
+        found = _find_leaf(value, literal, key)
+        if found is not None:
+            return found
+    return None
 
 
 def _names(path: Path) -> list[str]:
