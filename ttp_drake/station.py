@@ -15,6 +15,9 @@ the SAP solver) towards the desired state on the plant's per-instance input port
   squeeze (facts section 6).
 - the dishwasher's door and racks are spring-balanced and damped (no gravity on them; they stay
   where they are pushed); their joint limits are the layout's.
+- cameras: each scenario `CameraConfig` gives its intrinsics and pose (`MakeCameras`); the
+  RgbdSensor renders on demand, when a port is evaluated (at decision times), not at a frame
+  rate, so simulation does not pay for images nobody reads.
 
 .. pydrake_system::
 
