@@ -19,6 +19,13 @@ the SAP solver) towards the desired state on the plant's per-instance input port
   RgbdSensor renders on demand, when a port is evaluated (at decision times), not at a frame
   rate, so simulation does not pay for images nobody reads.
 
+Ports shared with the hardware station (`ttp_drake.hardware.station`, architecture section 1):
+panda.position, hand.position in; panda.position_measured, panda.velocity_estimated,
+panda.state_estimated, hand.state, dishwasher.state, camera<i>.rgb_image / .depth_image /
+.X_WB out. Simulation extras (ground truth and internals; do not build a controller on them):
+panda.torque_commanded, hand.force, camera<i>.label_image, body_poses, query_object,
+contact_results, plant.state.
+
 .. pydrake_system::
 
     name: station
