@@ -25,7 +25,8 @@ def scenario_with_open_dishwasher():
         f"  - category: glass\n    X_WO: {{translation: [{p[0]}, {p[1]}, {p[2]}]}}\n"
         "  random_dishes: {count: 0, seed: 0}").replace(
         "dishwasher: {door_rad: 0.0, top_rack_m: 0.0, bottom_rack_m: 0.0}",
-        f"dishwasher: {{door_rad: {layout.DISHWASHER.door_open_rad}, top_rack_m: 0.45, bottom_rack_m: 0.0}}")
+        f"dishwasher: {{door_rad: {layout.DISHWASHER.door_open_rad}, "
+        f"top_rack_m: {layout.rack('top').travel_m}, bottom_rack_m: 0.0}}")
     return load_scenario_string(text, origin="test"), c.index
 
 
