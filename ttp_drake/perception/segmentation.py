@@ -9,10 +9,11 @@
 - Clustering: DBSCAN (open3d `cluster_dbscan`) on the remaining points of each colour label
   separately, so two touching dishes of different colours come out as two clusters.
   Neutral (furniture) points are not clustered.
-- Merging: parts of one colour close together that still fit one dish are one dish (a bowl's
-  floor seen apart from its wall, a cup's handle apart from its body).
 - Splitting: a cluster larger than its category allows (same-colour dishes touching) is cut
-  into the grid of equal cells that best matches the category's footprint.
+  into the partition (equal cells or k-means) whose pieces best fit one footprint each.
+- Merging: then pieces of one colour close together that still fit one dish are one dish (a
+  bowl's floor seen apart from its wall, a cup's handle apart from its body, a tray's wall
+  apart from the rest of it).
 - Filtering: a cluster with too few points or larger than any dish is rejected, with the
   reason.
 """
@@ -202,10 +203,13 @@ def kmeans_xy(xy: np.ndarray, k: int, iterations: int = 25) -> np.ndarray:
 
 
 def _fit_cost(xy: np.ndarray, pieces: list[np.ndarray], L: float, W: float) -> float:
-    """Mean over pieces of how far each piece's smallest rectangle is from one dish's footprint."""
-    if not pieces or any(len(p) < 3 for p in pieces):
+    """Mean over pieces of how far each piece's smallest rectangle is from one dish's footprint.
+    Crumbs (under 5 % of the points: an empty cell of an L-shaped block) do not count; they are
+    rejected later for their size."""
+    real = [p for p in pieces if len(p) >= max(3, 0.05 * len(xy))]
+    if not real:
         return np.inf
-    return float(np.mean([np.abs(min_area_rect(xy[p])[1] - [L, W]).sum() for p in pieces]))
+    return float(np.mean([np.abs(min_area_rect(xy[p])[1] - [L, W]).sum() for p in real]))
 
 
 def split_oversized(xy: np.ndarray, label: int, in_rack: bool, slack_m: float) -> list[np.ndarray]:
@@ -227,10 +231,11 @@ def split_oversized(xy: np.ndarray, label: int, in_rack: bool, slack_m: float) -
         n_b = max(1, int(round(width / b)))
         if n_a * n_b == 1:
             n_a = 2
-        grid = grid_partition(xy, n_a, n_b)
-        km = kmeans_xy(xy, n_a * n_b)
-        for labels in (grid, km):
-            pieces = [idx[labels == j] for j in range(n_a * n_b) if np.any(labels == j)]
+        options = [(grid_partition(xy, n_a, n_b), n_a * n_b), (kmeans_xy(xy, n_a * n_b), n_a * n_b)]
+        if n_a * n_b > 2:  # a block with a dish missing (an L)
+            options.append((kmeans_xy(xy, n_a * n_b - 1), n_a * n_b - 1))
+        for labels, k in options:
+            pieces = [idx[labels == j] for j in range(k) if np.any(labels == j)]
             cost = _fit_cost(xy, pieces, L, W)
             if cost < best_cost:
                 best_cost, best = cost, pieces
@@ -304,30 +309,32 @@ def segment(xyz: np.ndarray, rgb: np.ndarray, area_index: np.ndarray,
                 continue
             pts = sel[labels == lab]
             db = dbscan(xyz[pts], cfg.dbscan_eps_m, cfg.dbscan_min_points)
-            parts = [pts[db == k] for k in range(int(db.max(initial=-1)) + 1)]
-            groups = (merge_fragments([xyz[p, :2] for p in parts], int(lab), in_rack) if lab != UNKNOWN
-                      else [[i] for i in range(len(parts))])
-            for group in groups:
-                members = np.concatenate([parts[i] for i in group])
-                xy = xyz[members, :2]
-                length = float(min_area_rect(xy)[1][0])
+            # Split what holds several dishes first, then merge the fragments into the pieces:
+            # a wall seen apart from its tray then joins that tray, not a crumb of its own.
+            pieces = []
+            for k in range(int(db.max(initial=-1)) + 1):
+                members = pts[db == k]
+                length = float(min_area_rect(xyz[members, :2])[1][0])
                 if length > cfg.max_group_m:
                     out.rejected.append(Rejected(name, len(members), length,
                                                  f"too large ({length:.3f} m > {cfg.max_group_m} m)"))
                     continue
-                pieces = [np.arange(len(members))]
                 if lab == UNKNOWN or _not_taller_than(int(lab), in_rack, xyz[members, 2], z0):
-                    pieces = split_oversized(xyz[members, :2], int(lab), in_rack, cfg.split_slack_m)
-                for piece in pieces:
-                    idx = members[piece]
-                    xy = xyz[idx, :2]
-                    ext = float(min_area_rect(xy)[1][0])
-                    if len(idx) < cfg.min_points:
-                        out.rejected.append(Rejected(name, len(idx), ext,
-                                                     f"too few points ({len(idx)} < {cfg.min_points})"))
-                    elif ext > cfg.max_extent_m:
-                        out.rejected.append(Rejected(name, len(idx), ext,
-                                                     f"too large ({ext:.3f} m > {cfg.max_extent_m} m)"))
-                    else:
-                        out.clusters.append(Cluster(idx, int(lab) if lab != UNKNOWN else UNKNOWN, name, z0))
+                    pieces += [members[p] for p in
+                               split_oversized(xyz[members, :2], int(lab), in_rack, cfg.split_slack_m)]
+                else:
+                    pieces.append(members)
+            groups = (merge_fragments([xyz[p, :2] for p in pieces], int(lab), in_rack) if lab != UNKNOWN
+                      else [[i] for i in range(len(pieces))])
+            for group in groups:
+                idx = np.concatenate([pieces[i] for i in group])
+                ext = float(min_area_rect(xyz[idx, :2])[1][0])
+                if len(idx) < cfg.min_points:
+                    out.rejected.append(Rejected(name, len(idx), ext,
+                                                 f"too few points ({len(idx)} < {cfg.min_points})"))
+                elif ext > cfg.max_extent_m:
+                    out.rejected.append(Rejected(name, len(idx), ext,
+                                                 f"too large ({ext:.3f} m > {cfg.max_extent_m} m)"))
+                else:
+                    out.clusters.append(Cluster(idx, int(lab), name, z0))
     return out
