@@ -70,6 +70,14 @@ def batch_stats(logits: torch.Tensor, b) -> dict[str, torch.Tensor]:
     }
 
 
+def command_line() -> str:
+    """How this process was started, as a user would type it."""
+    argv = [shlex.quote(a) for a in sys.argv[1:]]
+    if Path(sys.argv[0]).name == "ttp-drake":
+        return "ttp-drake " + " ".join(argv)
+    return "python -m ttp_drake.learning.train " + " ".join(argv)
+
+
 def teacher_forced(model: torch.nn.Module, pairs, vocab: dict[str, int], chunk: int = 16) -> dict:
     """Sums of `batch_stats` over prompt-situation pairs, in inference mode."""
     was_training = model.training
@@ -113,7 +121,7 @@ class Trainer:
         self.config_given = config_given
         self.resume = resume
         self.progress = progress
-        self.command = command or "ttp-drake train " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+        self.command = command or command_line()
         self.world = int(os.environ.get("WORLD_SIZE", "1"))
         self.rank = int(os.environ.get("RANK", "0"))
 
