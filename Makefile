@@ -3,7 +3,9 @@ PY ?= python3.11
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.setup-stamp
-APT_PACKAGES := libusb-1.0-0 graphviz chromium
+# libusb: open3d; libgl1/libegl1: open3d and headless VTK rendering (EGL); graphviz: diagrams;
+# chromium: the test that renders a Meshcat recording headless.
+APT_PACKAGES := libusb-1.0-0 libgl1 libegl1 graphviz chromium
 
 .PHONY: setup demo test lint clean
 

@@ -53,3 +53,10 @@ def test_import_original_command(original_sessions, tmp_path):
     r = _cli("import-original", str(original_sessions), "--out", str(tmp_path))
     assert r.returncode == 0, r.stderr
     assert len(list(tmp_path.rglob("sess_*.json"))) == 4 and "22 actions" in r.stdout
+
+
+def test_an_output_path_that_is_a_file_is_one_line_exit_2(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    r = _cli("generate", "--out", str(blocker), "--sessions-per-preference", "1", "--workers", "1")
+    assert r.returncode == 2 and str(blocker) in r.stderr and "Traceback" not in r.stderr

@@ -62,3 +62,11 @@ def test_bad_preference_files_name_file_field_and_value(tmp_path, text, field, v
         P.load(f)
     msg = str(e.value)
     assert str(f) in msg and f"{field}: {value}" in msg and "\n" not in msg
+
+
+def test_the_same_preference_twice_under_two_names_is_an_error(tmp_path):
+    f = tmp_path / "p.yaml"
+    one = "first_rack: top\n  top: [cup]\n  bottom: [tray]\n"
+    f.write_text(f"- name: a\n  {one}- name: b\n  {one}")
+    with pytest.raises(UserError, match=r"name: 'b': the same preference as 'a'"):
+        P.load(f)

@@ -31,13 +31,7 @@ def parser() -> argparse.ArgumentParser:
     )
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in COMMAND_MODULES:
-        try:
-            module = importlib.import_module(name)
-        except ModuleNotFoundError as e:
-            if e.name != name:
-                raise
-            continue  # a part of the project not built yet
-        module.register(sub)
+        importlib.import_module(name).register(sub)
     return p
 
 
@@ -47,6 +41,10 @@ def main(argv: list[str] | None = None) -> int:
         return int(args.run(args) or 0)
     except UserError as e:
         print(f"ttp-drake: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:  # a path the user gave: missing, a directory, not writable
+        where = e.filename if e.filename is not None else ""
+        print(f"ttp-drake: {where}: {e.strerror or e}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("ttp-drake: interrupted", file=sys.stderr)

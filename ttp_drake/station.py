@@ -265,12 +265,15 @@ def _add_cameras(builder, plant, scene_graph, scenario: Scenario) -> None:
                                         backend="EGL")))
             renderers.add(config.renderer_name)
         color, depth = config.MakeCameras()
-        parent = plant.world_body() if not config.X_PB.base_frame else \
-            plant.GetFrameByName(config.X_PB.base_frame).body()
+        X_PB = config.X_PB.GetDeterministicValue()
+        if config.X_PB.base_frame:
+            frame = plant.GetFrameByName(config.X_PB.base_frame)
+            parent, X_BodyB = frame.body(), frame.GetFixedPoseInBodyFrame() @ X_PB
+        else:
+            parent, X_BodyB = plant.world_body(), X_PB
         sensor = builder.AddNamedSystem(
             f"rgbd_sensor_{config.name}",
-            RgbdSensor(plant.GetBodyFrameIdOrThrow(parent.index()),
-                       config.X_PB.GetDeterministicValue(), color, depth),
+            RgbdSensor(plant.GetBodyFrameIdOrThrow(parent.index()), X_BodyB, color, depth),
         )
         builder.Connect(scene_graph.get_query_output_port(), sensor.query_object_input_port())
         builder.ExportOutput(sensor.color_image_output_port(), f"{config.name}.rgb_image")

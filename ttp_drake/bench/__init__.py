@@ -14,19 +14,11 @@ BENCHMARKS: dict[str, str] = {
     "policy": "ttp_drake.bench.policy",
     "perception": "ttp_drake.bench.perception",
     "station": "ttp_drake.bench.station",
-    "episode": "ttp_drake.bench.episode",
 }
 
 
 def _available() -> dict[str, object]:
-    out = {}
-    for name, mod in BENCHMARKS.items():
-        try:
-            out[name] = importlib.import_module(mod)
-        except ModuleNotFoundError as e:
-            if e.name != mod:
-                raise
-    return out
+    return {name: importlib.import_module(mod) for name, mod in BENCHMARKS.items()}
 
 
 def register(sub) -> None:

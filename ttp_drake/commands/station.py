@@ -2,15 +2,12 @@
 
 from __future__ import annotations
 
-import argparse
-
 
 def register(sub) -> None:
     p = sub.add_parser("simulate", help="simulate the station (arm holding its pose, dishes resting)")
     p.add_argument("--scenario", metavar="YAML", help="scenario file (default: diagrams/default.yaml)")
     p.add_argument("--scenario-name", metavar="NAME", default="default",
                    help="which scenario of the file (default: default)")
-    p.add_argument("--prompt", metavar="FILE", help=argparse.SUPPRESS)  # used by the planner later
     p.add_argument("--meshcat", action="store_true",
                    help="serve the scene on Meshcat (localhost only) and keep it open at the end")
     p.add_argument("--record", metavar="OUT.html", help="save a self-contained Meshcat recording")
@@ -132,7 +129,12 @@ def run_diagram(args) -> int:
         raise UserError("graphviz's `dot` is not installed (Debian package graphviz; `make setup`)")
     station = MakeStation(load_scenario(args.scenario, args.scenario_name))
     text = station.GetGraphvizString(max_depth=args.depth)
-    svg = subprocess.run([dot, "-Tsvg"], input=text.encode(), capture_output=True, check=True).stdout
+    done = subprocess.run([dot, "-Tsvg"], input=text.encode(), capture_output=True)
+    if done.returncode != 0:
+        from ttp_drake.errors import UserError
+
+        raise UserError(f"graphviz dot failed: {done.stderr.decode().strip().splitlines()[-1:]}")
+    svg = done.stdout
     write_bytes_atomic(args.out, svg)
     print(f"diagram written to {args.out}")
     return 0

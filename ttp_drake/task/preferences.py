@@ -141,10 +141,14 @@ def load(path: str | Path) -> list[Preference]:
         raise UserError(f"{path}: holds no preference")
     prefs = [from_dict(d, f"{path}[{i}]" if isinstance(data, list) else str(path))
              for i, d in enumerate(items)]
-    names = [p.name for p in prefs]
-    for n in names:
-        if names.count(n) > 1:
-            raise field_error(path, "name", n, "two preferences share this name")
+    seen: dict[str, str] = {}
+    for p in prefs:
+        if p.name in seen.values():
+            raise field_error(path, "name", p.name, "two preferences share this name")
+        if p.canonical_name in seen:
+            raise field_error(path, "name", p.name,
+                              f"the same preference as {seen[p.canonical_name]!r} (same racks and orders)")
+        seen[p.canonical_name] = p.name
     return prefs
 
 
