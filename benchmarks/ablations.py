@@ -43,7 +43,7 @@ def main(argv=None) -> int:
     p.add_argument("--preferences", default=str(ROOT / "models/ttp/training_preferences.yaml"))
     p.add_argument("--sessions-per-preference", type=int, default=10)
     p.add_argument("--config", default=str(ROOT / "models/ttp/train.yaml"))
-    p.add_argument("--minutes", type=float, default=3.0, help="training budget per variant")
+    p.add_argument("--minutes", type=float, default=2.0, help="training budget per variant")
     p.add_argument("--eval-preferences", type=int, default=20)
     p.add_argument("--eval-episodes", type=int, default=2)
     p.add_argument("--only", nargs="*", help="run only variants whose name contains one of these")
@@ -65,6 +65,9 @@ def main(argv=None) -> int:
     if not args.data:
         generate(data, preferences.load(args.preferences), args.sessions_per_preference, "full", 0,
                  progress=True)
+    from ttp_drake.learning.data import load_samples
+
+    samples = load_samples(data, True, progress=True)
     cases = make_cases(list(preferences.unseen_test()[: args.eval_preferences]), args.eval_episodes,
                        "unseen_preferences", 2024)
     rows = []
@@ -76,7 +79,7 @@ def main(argv=None) -> int:
                                                     max_updates=10**9, patience=10**6))
         t0 = time.perf_counter()
         tr = Trainer(data, Path(tmp.name) / f"ck{len(rows)}", cfg, progress=False,
-                     command="benchmarks/ablations.py")
+                     command="benchmarks/ablations.py", samples=samples)
         res = tr.run()
         from ttp_drake.learning import checkpoint as ck
 

@@ -110,11 +110,12 @@ class Trainer:
 
     def __init__(self, data_dir: str | Path, out_dir: str | Path, cfg: Config, resume: bool = False,
                  progress: bool = True, command: str | None = None, config_given: bool = True,
-                 on_validation=None):
+                 on_validation=None, samples=None):
         """`on_validation(trainer, row) -> bool`, if given, runs after every validation (the
         training benchmark's closed-loop checks); its time is not counted as training time;
         returning True stops the run."""
         self.on_validation = on_validation
+        self._samples = samples  # already loaded sessions (the ablations reuse them)
         self.callback_s = 0.0
         self.data_dir, self.out = Path(data_dir), Path(out_dir)
         self.cfg = cfg
@@ -143,8 +144,8 @@ class Trainer:
                     self.cfg.train, **{k: getattr(given, k) for k in STOP_FIELDS})
             t = self.cfg.train
             torch.set_num_threads(t.threads)
-        samples = load_samples(self.data_dir, t.pick_target == "category",
-                               self.progress and self.rank == 0)
+        samples = self._samples or load_samples(self.data_dir, t.pick_target == "category",
+                                                self.progress and self.rank == 0)
         unseen = {p.canonical_name for p in prefs_mod.unseen_test()}
         self.unseen_used = sorted(unseen & set(samples))
         mode = t.val_split
