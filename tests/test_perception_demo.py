@@ -65,3 +65,7 @@ def test_bad_snapshot_files(tmp_path):
     f.write_text(json.dumps({"format": "other"}))
     with pytest.raises(UserError, match="format"):
         demo.load_snapshots(f)
+    f.write_text(json.dumps({"format": demo.FORMAT, "version": 1, "snapshots": [
+        {"door_open": False, "rack_out": {"top": False, "bottom": False}, "dishes": 3}] * 2}))
+    with pytest.raises(UserError, match=r"snapshots\[0\]\.dishes: 3"):
+        demo.load_snapshots(f)

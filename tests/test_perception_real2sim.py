@@ -108,3 +108,7 @@ def test_points_file_errors(tmp_path):
         real2sim.load_points(f)
     with pytest.raises(UserError, match="no such"):
         real2sim.load_points(tmp_path / "missing.yaml")
+    f.write_text("areas:\n  counter:\n    hw: [[0, 0], [1, 1]]\n    sim: [[0, 0], [1, 1]]\n"
+                 "    heights: [{hw: 0.7, sim: 0.45}, {hw: 0.7, sim: 0.5}]\n")
+    with pytest.raises(UserError, match="areas.counter.heights.*repeated"):
+        real2sim.load_points(f)

@@ -115,6 +115,8 @@ def load_snapshots(path: str | Path, min_count: int = 2) -> list[Snapshot]:
         if not isinstance(ro, dict) or set(ro) != set(RACKS) or \
                 not all(isinstance(v, bool) for v in ro.values()):
             raise field_error(path, f"{w}.rack_out", ro, "must be {top: bool, bottom: bool}")
+        if not isinstance(s.get("dishes", []), list):
+            raise field_error(path, f"{w}.dishes", s.get("dishes"), "must be a list of dishes")
         dishes = []
         for j, d in enumerate(s.get("dishes", [])):
             wd = f"{w}.dishes[{j}]"

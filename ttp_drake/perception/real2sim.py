@@ -228,6 +228,9 @@ def load_points(path: str | Path) -> CalibrationPoints:
         if len(hw) < 2 or np.ptp(hw[:, 0]) <= 0 or np.ptp(hw[:, 1]) <= 0:
             raise field_error(path, f"areas.{name}.hw", hw.tolist(),
                               "need two or more points differing in x and in y")
+        heights = [e.hw for e in a.heights]
+        if len(set(heights)) != len(heights):
+            raise field_error(path, f"areas.{name}.heights", heights, "repeated hardware heights")
     return pts
 
 
