@@ -111,3 +111,28 @@ def test_evaluate_any_preference_file(ckpt, tmp_path):
 def test_bad_checkpoint_is_a_user_error(tmp_path, capsys):
     assert cli.main(["evaluate", "--checkpoint", str(tmp_path), "--setting", "seen"]) == 2
     assert "not a checkpoint" in capsys.readouterr().err
+
+
+def test_bench_policy_reports_a_30_step_prompt(ckpt, tmp_path):
+    out = tmp_path / "p.json"
+    assert cli.main(["bench", "policy", "--checkpoint", str(ckpt), "--decisions", "5", "--json", str(out)]) == 0
+    rep = json.loads(out.read_text())
+    assert rep["prompt_steps"] == 30 and rep["threads"] == 1 and rep["decisions_timed"] == 5
+    assert rep["ms_per_decision"] > 0
+
+
+def test_bench_training_runs_the_recipe_with_closed_loop_checks(tmp_path):
+    from learning_fixtures import tiny_config
+    from ttp_drake.learning import config as C
+
+    prefs = tmp_path / "p.yaml"
+    prefs.write_text(preferences.dump(list(preferences.training(2))))
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text(C.to_yaml(tiny_config(max_updates=6, val_every=3)))
+    out = tmp_path / "t.json"
+    assert cli.main(["bench", "training", "--preferences", str(prefs), "--config", str(cfg),
+                     "--sessions-per-preference", "3", "--eval-preferences", "1", "--eval-episodes", "1",
+                     "--workers", "1", "--json", str(out)]) == 0
+    rep = json.loads(out.read_text())
+    assert rep["updates"] <= 6 and rep["sessions"] == 6 and len(rep["checks"]) >= 1
+    assert rep["targets_met"] == (rep["updates_to_targets"] > 0)
