@@ -16,7 +16,8 @@ def make_data(out: Path, num_prefs: int = 2, sessions: int = 3, seed: int = 0) -
 
 def tiny_config(**train) -> Config:
     model = ModelConfig(category_dim=16, pose_dim=32, temporal_dim=8, marker_dim=8, ff_dim=64,
-                        num_slots=8, pose_bands=8, category_bands=6)
+                        num_slots=8, pose_bands=8, category_bands=6, memory="slots+tokens",
+                        category_bias=True, timestep_encoding="fourier")
     t = dict(optimizer="adamw", lr=3e-3, weight_decay=0.0, batch_pairs=4, decisions_per_pair=8,
              max_updates=20, val_every=10, val_pairs=8, val_split="sessions", seed=0)
     t.update(train)

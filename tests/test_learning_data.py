@@ -2,8 +2,8 @@
 
 import numpy as np
 import pytest
-
 from learning_fixtures import make_data
+
 from ttp_drake.errors import UserError
 from ttp_drake.learning import data as D
 from ttp_drake.learning import tensors as T
@@ -57,7 +57,8 @@ def test_batch_tensors(samples):
     assert b.prompt.extents.shape[0] == 3 and b.decisions.extents.shape[0] == 12
     assert b.pair_index.tolist() == [0] * 4 + [1] * 4 + [2] * 4
     assert (b.pref_index >= 0).all()
-    assert (b.decisions.marker[b.decisions.valid] > 0).all() and (b.decisions.marker[~b.decisions.valid] == 0).all()
+    d = b.decisions
+    assert (d.marker[d.valid] > 0).all() and (d.marker[~d.valid] == 0).all()
     assert b.decisions.act_index.tolist() == (b.decisions.valid.sum(1) - 1).tolist()
 
 
@@ -92,7 +93,7 @@ def test_prompt_tokens_come_from_the_chosen_indices(samples):
 
 
 def test_prompts_show_the_situations_categories_when_the_data_allows(samples):
-    for p, ss in samples.items():
+    for ss in samples.values():
         for i, s in enumerate(ss):
             cands = D.prompt_candidates(ss, i)
             assert i not in cands and cands

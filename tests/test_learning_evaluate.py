@@ -4,8 +4,8 @@ import json
 
 import numpy as np
 import pytest
-
 from learning_fixtures import make_data, tiny_config
+
 from ttp_drake import cli
 from ttp_drake.learning import evaluate as E
 from ttp_drake.learning.policy import Decision, ExpertPolicy, RandomFeasiblePolicy
@@ -87,7 +87,8 @@ def test_learned_policy_returns_probabilities(ckpt, cases):
 def test_evaluate_command_writes_the_report(ckpt, tmp_path):
     out = tmp_path / "r.json"
     rc = cli.main(["evaluate", "--checkpoint", str(ckpt), "--setting", "more_objects", "--num-preferences",
-                   "2", "--episodes", "1", "--baselines", "--json", str(out), "--no-progress", "--update-card",
+                   "2", "--episodes", "1", "--baselines", "--json", str(out), "--no-progress",
+                   "--update-card",
                    "--gnn-checkpoint", str(tmp_path / "no-gnn")])
     assert rc == 0
     rep = json.loads(out.read_text())
@@ -115,7 +116,8 @@ def test_bad_checkpoint_is_a_user_error(tmp_path, capsys):
 
 def test_bench_policy_reports_a_30_step_prompt(ckpt, tmp_path):
     out = tmp_path / "p.json"
-    assert cli.main(["bench", "policy", "--checkpoint", str(ckpt), "--decisions", "5", "--json", str(out)]) == 0
+    argv = ["bench", "policy", "--checkpoint", str(ckpt), "--decisions", "5", "--json", str(out)]
+    assert cli.main(argv) == 0
     rep = json.loads(out.read_text())
     assert rep["prompt_steps"] == 30 and rep["threads"] == 1 and rep["decisions_timed"] == 5
     assert rep["ms_per_decision"] > 0
@@ -123,6 +125,7 @@ def test_bench_policy_reports_a_30_step_prompt(ckpt, tmp_path):
 
 def test_bench_training_runs_the_recipe_with_closed_loop_checks(tmp_path):
     from learning_fixtures import tiny_config
+
     from ttp_drake.learning import config as C
 
     prefs = tmp_path / "p.yaml"

@@ -10,9 +10,9 @@ from pathlib import Path
 
 import pytest
 import torch
+from learning_fixtures import make_data, tiny_config
 from safetensors.torch import load_file
 
-from learning_fixtures import make_data, tiny_config
 from ttp_drake.errors import UserError
 from ttp_drake.learning import checkpoint as ck
 from ttp_drake.learning import config as C
@@ -123,7 +123,8 @@ def test_ddp_two_processes_train_the_same_model(data, tmp_path):
     out = tmp_path / "ddp"
     torchrun = Path(sys.executable).parent / "torchrun"
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
-    r = subprocess.run([str(torchrun), "--standalone", "--nproc-per-node", "2", "-m", "ttp_drake.learning.train",
+    r = subprocess.run([str(torchrun), "--standalone", "--nproc-per-node", "2", "-m",
+                        "ttp_drake.learning.train",
                         "--data", str(data), "--out", str(out), "--config", str(cfg), "--no-progress"],
                        cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-3000:]
@@ -149,7 +150,8 @@ def test_train_command_generates_fresh_data_and_trains(tmp_path, capsys):
     prefs.write_text(preferences.dump(list(preferences.training(2))))
     cfg = _write_cfg(tmp_path / "c.yaml", max_updates=4, val_every=2)
     rc = cli.main(["train", "--generate", str(prefs), "--sessions-per-preference", "3", "--data",
-                   str(tmp_path / "data"), "--out", str(tmp_path / "ck"), "--config", str(cfg), "--no-progress"])
+                   str(tmp_path / "data"), "--out", str(tmp_path / "ck"), "--config", str(cfg),
+                   "--no-progress"])
     assert rc == 0
     assert len(list((tmp_path / "data").glob("*/sess_*.json"))) == 6
     assert "trained 4 updates" in capsys.readouterr().out

@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 
 
-
 def register(sub) -> None:
     t = sub.add_parser("train", help="train the TTP planner (or the GNN baseline) on sessions",
                        formatter_class=argparse.ArgumentDefaultsHelpFormatter)

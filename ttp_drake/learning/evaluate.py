@@ -20,9 +20,9 @@ from __future__ import annotations
 import shlex
 import sys
 import zlib
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 import torch
@@ -197,7 +197,8 @@ def teacher_forced_accuracy(policy, prompts: Sequence[Prompt], sessions: Sequenc
             probs = policy.pick_probs(pr, picks)
             preds += [pick_symbol(t, int(p.argmax()), h.state) for t, p, h in zip(picks, probs, chunk)]
         else:
-            preds += [pick_symbol(d.pick, d.pick_index, h.state) for d, h in zip(policy.act(pr, chunk), chunk)]
+            ds = policy.act(pr, chunk)
+            preds += [pick_symbol(d.pick, d.pick_index, h.state) for d, h in zip(ds, chunk)]
     out = []
     for e in range(len(sessions)):
         idx = [j for j, o in enumerate(owners) if o == e]
@@ -246,7 +247,8 @@ def make_cases(prefs: Sequence[Preference], episodes: int, setting: str, seed: i
 def evaluate_policy(policy, cases: Sequence[Case], setting: str) -> dict:
     env = "dynamic" if setting == "dynamic" else "full"
     prompts = [c.prompt for c in cases]
-    results = rollout_batch(policy, prompts, [c.situation for c in cases], env, [c.appear_seed for c in cases])
+    results = rollout_batch(policy, prompts, [c.situation for c in cases], env,
+                            [c.appear_seed for c in cases])
     accs = teacher_forced_accuracy(policy, prompts, [c.expert for c in cases])
     rows = []
     for c, r, a in zip(cases, results, accs):
@@ -347,7 +349,8 @@ def run(args) -> int:
         card = ck.read_card(Path(args.checkpoint))
         card.setdefault("evaluations", {})[args.setting] = {
             "command": rep["command"], "policies": rep["policies"],
-            "num_preferences": rep["num_preferences"], "episodes_per_preference": rep["episodes_per_preference"]}
+            "num_preferences": rep["num_preferences"],
+            "episodes_per_preference": rep["episodes_per_preference"]}
         ck.write_card(Path(args.checkpoint), card)
         print(f"card updated: {Path(args.checkpoint) / ck.CARD_MD}")
     return 0

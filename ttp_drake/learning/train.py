@@ -336,7 +336,8 @@ class Trainer:
                 else:
                     self.bad += 1
                 if self.bad >= t.patience:
-                    self.stop_reason = f"early stopping: no better validation loss in {t.patience} validations"
+                    self.stop_reason = (f"early stopping: no better validation loss in {t.patience} "
+                                        "validations")
                 self._write(improved)
                 if self.on_validation is not None:
                     c0 = time.perf_counter()
@@ -393,7 +394,8 @@ def run(args) -> int:
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m ttp_drake.learning.train", description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(prog="python -m ttp_drake.learning.train",
+                                description=__doc__.splitlines()[0])
     add_arguments(p)
     args = p.parse_args(argv)
     try:
