@@ -134,7 +134,8 @@ def test_bench_training_runs_the_recipe_with_closed_loop_checks(tmp_path):
     cfg.write_text(C.to_yaml(tiny_config(max_updates=6, val_every=3)))
     out = tmp_path / "t.json"
     assert cli.main(["bench", "training", "--preferences", str(prefs), "--config", str(cfg),
-                     "--sessions-per-preference", "3", "--eval-preferences", "1", "--eval-episodes", "1",
+                     "--sessions-per-preference", "3", "--dynamic-sessions-per-preference", "0",
+                     "--eval-preferences", "1", "--eval-episodes", "1",
                      "--workers", "1", "--json", str(out)]) == 0
     rep = json.loads(out.read_text())
     assert rep["updates"] <= 6 and rep["sessions"] == 6 and len(rep["checks"]) >= 1

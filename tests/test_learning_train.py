@@ -149,11 +149,13 @@ def test_train_command_generates_fresh_data_and_trains(tmp_path, capsys):
     prefs = tmp_path / "p.yaml"
     prefs.write_text(preferences.dump(list(preferences.training(2))))
     cfg = _write_cfg(tmp_path / "c.yaml", max_updates=4, val_every=2)
-    rc = cli.main(["train", "--generate", str(prefs), "--sessions-per-preference", "3", "--data",
+    rc = cli.main(["train", "--generate", str(prefs), "--sessions-per-preference", "2",
+                   "--dynamic-sessions-per-preference", "1", "--data",
                    str(tmp_path / "data"), "--out", str(tmp_path / "ck"), "--config", str(cfg),
                    "--no-progress"])
     assert rc == 0
-    assert len(list((tmp_path / "data").glob("*/sess_*.json"))) == 6
+    assert len(list((tmp_path / "data").glob("*/sess_*.json"))) == 4
+    assert len(list((tmp_path / "data" / "dynamic").glob("*/sess_*.json"))) == 2
     assert "trained 4 updates" in capsys.readouterr().out
     card = json.loads((tmp_path / "ck" / "card.json").read_text())
     assert card["data"]["sessions"] == 6 and card["training"]["updates"] == 4

@@ -36,7 +36,7 @@ train:
   decisions_per_pair: 4
   pick_target: category
   max_updates: 100000
-  max_minutes: 18.0
+  max_minutes: 6.0
   val_every: 250
   val_pairs: 200
   patience: 100

@@ -31,7 +31,7 @@ train:
   batch_pairs: 32
   decisions_per_pair: 4
   max_updates: 100000
-  max_minutes: 18
+  max_minutes: 6
   val_every: 250
   val_pairs: 200
   patience: 100

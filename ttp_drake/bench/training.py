@@ -14,6 +14,7 @@ def add_arguments(p) -> None:
     p.add_argument("--preferences", default="models/ttp/training_preferences.yaml",
                    help="training preferences (default: the shipped checkpoint's)")
     p.add_argument("--sessions-per-preference", type=int, default=20)
+    p.add_argument("--dynamic-sessions-per-preference", type=int, default=10)
     p.add_argument("--config", default="models/ttp/train.yaml", help="model and training config")
     p.add_argument("--max-minutes", type=float, default=None, help="override the config's time limit")
     p.add_argument("--eval-preferences", type=int, default=10,
@@ -41,6 +42,9 @@ def run(args) -> dict:
     try:
         t0 = time.perf_counter()
         generate(root / "data", prefs, args.sessions_per_preference, "full", 0, args.workers, progress=False)
+        if args.dynamic_sessions_per_preference > 0:
+            generate(root / "data" / "dynamic", prefs, args.dynamic_sessions_per_preference, "dynamic", 0,
+                     args.workers, progress=False)
         gen_s = time.perf_counter() - t0
         cases = make_cases(list(preferences.unseen_test()[: args.eval_preferences]), args.eval_episodes,
                            "unseen_preferences", 12345)

@@ -17,6 +17,8 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--generate", metavar="PREFERENCES", help="first generate fresh expert sessions for "
                    "these preferences into --data (as `ttp-drake generate`), then train")
     p.add_argument("--sessions-per-preference", type=int, default=20, help="with --generate")
+    p.add_argument("--dynamic-sessions-per-preference", type=int, default=0,
+                   help="with --generate: also this many dynamic-setting sessions, into DATA/dynamic")
     p.add_argument("--seed", type=int, default=0, help="with --generate: the generator's seed")
     p.add_argument("--workers", type=int, default=1, help="with --generate: generator processes")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")

@@ -61,15 +61,16 @@ def sample_of(session: Session, path: str = "", by_category: bool = True) -> Ses
 
 
 def session_files(data_dir: str | Path) -> dict[str, list[Path]]:
-    """Preference canonical name -> its session files, sorted; UserError if there are none."""
+    """Preference canonical name -> its session files, sorted; UserError if there are none.
+
+    Every `<preference>/sess_*.json` under the directory counts, at any depth (so one data
+    directory may hold full-visibility sessions at its top and dynamic ones in `dynamic/`)."""
     root = Path(data_dir)
     if not root.is_dir():
         raise UserError(f"{root}: data directory does not exist")
     out: dict[str, list[Path]] = {}
-    for d in sorted(p for p in root.iterdir() if p.is_dir()):
-        files = sorted(d.glob("sess_*.json"))
-        if files:
-            out[d.name] = files
+    for f in sorted(root.rglob("sess_*.json")):
+        out.setdefault(f.parent.name, []).append(f)
     if not out:
         raise UserError(f"{root}: no session files (expected {root}/<preference>/sess_*.json)")
     return out

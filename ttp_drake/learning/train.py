@@ -379,6 +379,11 @@ def run(args) -> int:
         r = generate(args.data, prefs.load(args.generate), args.sessions_per_preference, "full",
                      args.seed, args.workers, progress=not args.no_progress)
         print(f"{r.written} sessions generated into {args.data} ({r.skipped} already there)")
+        if args.dynamic_sessions_per_preference > 0:
+            d = generate(Path(args.data) / "dynamic", prefs.load(args.generate),
+                         args.dynamic_sessions_per_preference, "dynamic", args.seed, args.workers,
+                         progress=not args.no_progress)
+            print(f"{d.written} dynamic sessions generated into {d.out_dir} ({d.skipped} already there)")
 
     res = Trainer(args.data, args.out, cfg, resume=args.resume, progress=not args.no_progress,
                   config_given=args.config is not None).run()
