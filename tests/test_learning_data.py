@@ -80,7 +80,7 @@ def test_missing_data_dir_is_a_user_error(tmp_path):
 
 
 def test_prompt_tokens_come_from_the_chosen_indices(samples):
-    from ttp_drake.learning.policy import prompt_from_steps
+    from ttp_drake.task.policy import prompt_from_steps
     from ttp_drake.task.session import Session
 
     path = samples[sorted(samples)[0]][0].path

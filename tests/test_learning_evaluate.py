@@ -8,9 +8,9 @@ from learning_fixtures import make_data, tiny_config
 
 from ttp_drake import cli
 from ttp_drake.learning import evaluate as E
-from ttp_drake.learning.policy import Decision, ExpertPolicy, RandomFeasiblePolicy
 from ttp_drake.learning.train import Trainer
 from ttp_drake.task import preferences
+from ttp_drake.task.policy import Decision, ExpertPolicy, RandomFeasiblePolicy
 from ttp_drake.task.state import Action
 from ttp_drake.task.tokens import observe, pick_tokens
 
@@ -75,7 +75,7 @@ def test_dynamic_cases_give_expert_and_policy_the_same_appearances():
 
 def test_learned_policy_returns_probabilities(ckpt, cases):
     pol = E.LearnedPolicy.load(ckpt)
-    from ttp_drake.learning.policy import History
+    from ttp_drake.task.policy import History
 
     ds = pol.act([c.prompt for c in cases], [History(c.situation) for c in cases])
     for d in ds:

@@ -9,9 +9,9 @@ import torch
 from ttp_drake.learning import model as M
 from ttp_drake.learning import tensors as T
 from ttp_drake.learning.config import ModelConfig
-from ttp_drake.learning.policy import prompt_from_steps
 from ttp_drake.task import preferences, scenes
 from ttp_drake.task.categories import CATEGORY_NAMES, extents_m
+from ttp_drake.task.policy import prompt_from_steps
 from ttp_drake.task.session import record_expert
 from ttp_drake.task.tokens import MARKER_ACT
 

@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 from pydrake.systems.analysis import Simulator
 
-from ttp_drake.learning.policy import ExpertPolicy, prompt_from_steps
 from ttp_drake.planning import MakePlanningDiagram
 from ttp_drake.scenario import DishwasherInit, load_scenario
 from ttp_drake.task import layout
 from ttp_drake.task import preferences as P
+from ttp_drake.task.policy import ExpertPolicy, prompt_from_steps
 from ttp_drake.task.scenes import random_scene
 from ttp_drake.task.session import record_expert
 

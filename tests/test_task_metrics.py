@@ -13,7 +13,8 @@ from ttp_drake.task.metrics import (
     packing_efficiency,
     temporal_efficiency,
 )
-from ttp_drake.task.rollout import ExpertPolicy, RandomFeasiblePolicy, rollout
+from ttp_drake.task.policy import ExpertPolicy, Prompt, RandomFeasiblePolicy
+from ttp_drake.task.rollout import rollout_batch
 from ttp_drake.task.scenes import random_scene
 from ttp_drake.task.state import Dish, State
 
@@ -54,6 +55,11 @@ def test_category_accuracy():
         category_accuracy(["cup"], [])
 
 
+def rollout(policy, pref, scene, setting, appear_seed):
+    (result,) = rollout_batch(policy, [Prompt([], pref)], [scene], setting, [appear_seed])
+    return result.trace
+
+
 def _episode(seed, n):
     rng = np.random.default_rng(seed)
     return random_scene(rng, n), P.space()[seed % len(P.space())]
@@ -63,11 +69,10 @@ def _episode(seed, n):
 @given(seed=st.integers(0, 10_000), n=st.integers(2, 12), setting=st.sampled_from(["full", "dynamic"]))
 def test_expert_against_itself_scores_one_and_random_stays_in_range(seed, n, setting):
     scene, pref = _episode(seed, n)
-    expert = rollout(ExpertPolicy(pref), scene, setting, np.random.default_rng(seed))
+    expert = rollout(ExpertPolicy(), pref, scene, setting, seed)
     assert expert.failure is None
     assert all(v == 1.0 for v in episode_metrics(pref, expert, expert).values())
-    rand = rollout(RandomFeasiblePolicy(np.random.default_rng(seed + 1)), scene, setting,
-                   np.random.default_rng(seed))
+    rand = rollout(RandomFeasiblePolicy(seed + 1), pref, scene, setting, seed)
     m = episode_metrics(pref, expert, rand)
     assert all(0.0 <= v <= 1.0 for v in m.values())
     assert m["temporal_efficiency"] <= m["packing_efficiency"] + 1e-12
@@ -77,9 +82,8 @@ def test_random_policy_scores_lower_than_the_expert():
     scores = []
     for seed in range(20):
         scene, pref = _episode(seed, 10)
-        expert = rollout(ExpertPolicy(pref), scene, "full", np.random.default_rng(seed))
-        rand = rollout(RandomFeasiblePolicy(np.random.default_rng(seed)), scene, "full",
-                       np.random.default_rng(seed))
+        expert = rollout(ExpertPolicy(), pref, scene, "full", seed)
+        rand = rollout(RandomFeasiblePolicy(seed), pref, scene, "full", seed)
         scores.append(episode_metrics(pref, expert, rand))
     for k in ("packing_efficiency", "inverse_edit_distance", "temporal_efficiency"):
         assert np.mean([s[k] for s in scores]) < 0.7, k
@@ -93,6 +97,6 @@ def test_inverse_edit_distance_in_unit_interval(a, b):
 
 def test_failed_trace_still_scores():
     scene, pref = _episode(1, 6)
-    expert = rollout(ExpertPolicy(pref), scene, "full", np.random.default_rng(1))
+    expert = rollout(ExpertPolicy(), pref, scene, "full", 1)
     m = episode_metrics(pref, expert, Trace(symbols=[], final_state=scene))
     assert m["packing_efficiency"] == 0.0 and m["temporal_efficiency"] == 0.0

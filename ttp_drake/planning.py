@@ -13,11 +13,11 @@ from dataclasses import dataclass
 
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
-from ttp_drake.learning.policy import Policy, Prompt
 from ttp_drake.scenario import Scenario
 from ttp_drake.station import MakeStation
 from ttp_drake.systems.perception import PerceptionSystems, add_perception
 from ttp_drake.systems.ttp_planner import TtpPlanner
+from ttp_drake.task.policy import Policy, Prompt
 
 
 @dataclass

@@ -17,8 +17,8 @@ def run(args) -> dict:
     import torch
 
     from ttp_drake.learning.evaluate import LearnedPolicy
-    from ttp_drake.learning.policy import History, Prompt, prompt_from_steps
     from ttp_drake.task import preferences
+    from ttp_drake.task.policy import History, Prompt, prompt_from_steps
     from ttp_drake.task.scenes import random_scene
     from ttp_drake.task.session import record_expert
 

@@ -48,14 +48,14 @@ def run(args) -> int:
 
     from ttp_drake.errors import UserError
     from ttp_drake.io import write_json_atomic
-    from ttp_drake.learning.evaluate import rollout_batch
-    from ttp_drake.learning.policy import ExpertPolicy
     from ttp_drake.perception.demo import load_prompt
     from ttp_drake.perception.observation import state_from_observation
     from ttp_drake.planning import MakePlanningDiagram
     from ttp_drake.scenario import load_scenario
     from ttp_drake.station import dish_poses, station_dishes
     from ttp_drake.task import metrics as M
+    from ttp_drake.task.policy import ExpertPolicy
+    from ttp_drake.task.rollout import rollout_batch
     from ttp_drake.task.session import record_expert
 
     prompt = load_prompt(args.prompt)

@@ -21,9 +21,10 @@ from torch import Tensor
 from tqdm import tqdm
 
 from ttp_drake.errors import UserError
-from ttp_drake.learning.policy import Prompt, prompt_from_steps
 from ttp_drake.learning.tensors import Seq, TokenBatch, collate, decision_seqs, prompt_seq
 from ttp_drake.task import preferences as prefs_mod
+from ttp_drake.task.generate import session_files
+from ttp_drake.task.policy import Prompt, prompt_from_steps
 from ttp_drake.task.session import Session
 
 
@@ -58,22 +59,6 @@ def sample_of(session: Session, path: str = "", by_category: bool = True) -> Ses
     decisions = [d for st in prompt.steps for d in decision_seqs(st, by_category)]
     cats = frozenset(d.category for d in session.initial_state.dishes)
     return SessionSample(session.preference.canonical_name, path, prompt_seq(prompt), decisions, cats)
-
-
-def session_files(data_dir: str | Path) -> dict[str, list[Path]]:
-    """Preference canonical name -> its session files, sorted; UserError if there are none.
-
-    Every `<preference>/sess_*.json` under the directory counts, at any depth (so one data
-    directory may hold full-visibility sessions at its top and dynamic ones in `dynamic/`)."""
-    root = Path(data_dir)
-    if not root.is_dir():
-        raise UserError(f"{root}: data directory does not exist")
-    out: dict[str, list[Path]] = {}
-    for f in sorted(root.rglob("sess_*.json")):
-        out.setdefault(f.parent.name, []).append(f)
-    if not out:
-        raise UserError(f"{root}: no session files (expected {root}/<preference>/sess_*.json)")
-    return out
 
 
 def load_samples(data_dir: str | Path, by_category: bool = True,

@@ -21,7 +21,7 @@ import shlex
 import sys
 import zlib
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -32,7 +32,11 @@ from ttp_drake.errors import UserError
 from ttp_drake.io import write_json_atomic
 from ttp_drake.learning import checkpoint as ck
 from ttp_drake.learning.config import ModelConfig
-from ttp_drake.learning.policy import (
+from ttp_drake.learning.tensors import collate, pick_seq, place_seq, prompt_seq
+from ttp_drake.task import metrics as M
+from ttp_drake.task import preferences as prefs_mod
+from ttp_drake.task.categories import CATEGORY_NAMES
+from ttp_drake.task.policy import (
     Decision,
     ExpertPolicy,
     History,
@@ -41,15 +45,11 @@ from ttp_drake.learning.policy import (
     place_choices,
     prompt_from_steps,
 )
-from ttp_drake.learning.tensors import collate, pick_seq, place_seq, prompt_seq
-from ttp_drake.task import metrics as M
-from ttp_drake.task import preferences as prefs_mod
-from ttp_drake.task.categories import CATEGORY_NAMES
-from ttp_drake.task.episode import Episode
 from ttp_drake.task.preferences import Preference
+from ttp_drake.task.rollout import rollout_batch
 from ttp_drake.task.scenes import DISHES_RANGE, random_scene
 from ttp_drake.task.session import Session, record_expert
-from ttp_drake.task.state import Action, InfeasibleAction, State
+from ttp_drake.task.state import Action, State
 from ttp_drake.task.tokens import Tokens, observe, pick_tokens
 
 PROMPT_DISHES = 14
@@ -126,50 +126,6 @@ class LearnedPolicy:
                 c = int(q.argmax())
                 out[i] = Decision(acts[c], picks[i], k, pprobs[i], qt, c, q)
         return out  # type: ignore[return-value]
-
-
-@dataclass
-class EpisodeResult:
-    trace: M.Trace
-    actions: list[Action] = field(default_factory=list)
-    invalid: bool = False
-
-
-def rollout_batch(policy, prompts: Sequence[Prompt], initials: Sequence[State], setting: str,
-                  appear_seeds: Sequence[int]) -> list[EpisodeResult]:
-    """Roll a policy out closed loop in many episodes at once; one `act` call per step."""
-    eps = [Episode.start(s, setting, np.random.default_rng(seed)) for s, seed in zip(initials, appear_seeds)]
-    res = [EpisodeResult(M.Trace()) for _ in eps]
-    active = list(range(len(eps)))
-    while active:
-        still = []
-        for i in active:
-            if eps[i].done:
-                continue
-            if eps[i].out_of_steps:
-                res[i].trace.failure = f"out of steps ({eps[i].max_steps})"
-                continue
-            still.append(i)
-        active = still
-        if not active:
-            break
-        decisions = policy.act([prompts[i] for i in active],
-                               [History(eps[i].state, eps[i].steps, res[i].actions) for i in active])
-        for i, d in zip(active, decisions):
-            ep, r = eps[i], res[i]
-            symbol = M.action_symbol(ep.state, d.action)
-            try:
-                ep.step(d.action)
-            except InfeasibleAction as e:
-                r.trace.failure = f"invalid action at step {ep.steps}: {d.action}: {e}"
-                r.invalid = True
-                continue
-            r.trace.symbols.append(symbol)
-            r.actions.append(d.action)
-        active = [i for i in active if res[i].trace.failure is None]
-    for e, r in zip(eps, res):
-        r.trace.final_state = e.state
-    return res
 
 
 def pick_symbol(t: Tokens, index: int, state: State) -> str:

@@ -20,7 +20,7 @@ import numpy as np
 import torch
 from torch import Tensor
 
-from ttp_drake.learning.policy import DemoStep, Prompt
+from ttp_drake.task.policy import DemoStep, Prompt
 from ttp_drake.task.tokens import MARKER_ACT, MARKER_PLACE, Tokens
 
 Seq = dict[str, np.ndarray]

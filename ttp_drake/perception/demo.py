@@ -211,7 +211,7 @@ def _place_of(state: State, dish: Dish, s: Snapshot) -> Action:
 def load_prompt(path: str | Path):
     """A `learning.policy.Prompt` from a session file or a snapshots file (told apart by
     their `format` field)."""
-    from ttp_drake.learning.policy import prompt_from_steps
+    from ttp_drake.task.policy import prompt_from_steps
     from ttp_drake.task.session import Session
 
     path = Path(path)

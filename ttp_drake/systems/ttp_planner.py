@@ -5,8 +5,8 @@ from __future__ import annotations
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 
-from ttp_drake.learning.policy import Decision, History, Policy, Prompt
 from ttp_drake.perception.observation import Perceived, state_from_observation
+from ttp_drake.task.policy import Decision, History, Policy, Prompt
 from ttp_drake.task.state import Action
 from ttp_drake.task.tokens import Tokens
 

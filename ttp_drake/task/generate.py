@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from ttp_drake.errors import UserError
 from ttp_drake.io import write_text_atomic
 from ttp_drake.task import preferences as prefs_mod
 from ttp_drake.task.preferences import Preference
@@ -87,11 +88,16 @@ def generate(out_dir: str | Path, prefs: list[Preference], sessions_per_preferen
 
 
 def session_files(data_dir: str | Path) -> dict[str, list[Path]]:
-    """Preference name -> its session files, for a directory the generator wrote."""
-    data_dir = Path(data_dir)
-    out = {}
-    for sub in sorted(p for p in data_dir.iterdir() if p.is_dir()):
-        files = sorted(sub.glob("sess_*.json"))
-        if files:
-            out[sub.name] = files
+    """Preference canonical name -> its session files, sorted; UserError if there are none.
+
+    Every `<preference>/sess_*.json` under the directory counts, at any depth (so one data
+    directory may hold full-visibility sessions at its top and dynamic ones in `dynamic/`)."""
+    root = Path(data_dir)
+    if not root.is_dir():
+        raise UserError(f"{root}: data directory does not exist")
+    out: dict[str, list[Path]] = {}
+    for f in sorted(root.rglob("sess_*.json")):
+        out.setdefault(f.parent.name, []).append(f)
+    if not out:
+        raise UserError(f"{root}: no session files (expected {root}/<preference>/sess_*.json)")
     return out

@@ -1,75 +1,62 @@
 """Closed-loop rollouts in the task domain: a policy's own actions change the state.
 
-A policy is anything with `act(episode) -> Action | None` (None: it believes it is done).
-An infeasible action ends the episode as a failure, reported in the trace, never fixed.
+Any policy of `ttp_drake.task.policy` (learned, expert, random-feasible) is driven the same
+way, many episodes at once with one batched `act` call per step. An infeasible action ends
+its episode as a failure, reported in the trace, never repaired; so does running out of steps.
 """
 
 from __future__ import annotations
 
-from typing import Protocol
+from collections.abc import Sequence
+from dataclasses import dataclass, field
 
 import numpy as np
 
+from ttp_drake.task import metrics as M
 from ttp_drake.task.episode import Episode
-from ttp_drake.task.expert import expert_action
-from ttp_drake.task.metrics import Trace, action_symbol
-from ttp_drake.task.preferences import Preference
+from ttp_drake.task.policy import History, Prompt
 from ttp_drake.task.state import Action, InfeasibleAction, State
 
 
-class Policy(Protocol):
-    def act(self, episode: Episode) -> Action | None: ...
+@dataclass
+class EpisodeResult:
+    trace: M.Trace
+    actions: list[Action] = field(default_factory=list)
+    invalid: bool = False
 
 
-class ExpertPolicy:
-    """The scripted expert as a policy: the upper bound."""
-
-    def __init__(self, pref: Preference):
-        self.pref = pref
-
-    def act(self, episode: Episode) -> Action | None:
-        return expert_action(episode.state, self.pref)
-
-
-class RandomFeasiblePolicy:
-    """Uniformly random among the feasible actions: the lower bound."""
-
-    def __init__(self, rng: np.random.Generator):
-        self.rng = rng
-
-    def act(self, episode: Episode) -> Action | None:
-        if episode.done:
-            return None
-        options = episode.state.feasible_actions()
-        return options[self.rng.integers(len(options))]
-
-
-def rollout(policy: Policy, initial: State, setting: str, rng: np.random.Generator) -> Trace:
-    """Run `policy` from `initial` until done, out of steps, or an infeasible action.
-
-    `rng` draws the dynamic setting's order of appearance; pass equal generators to give the
-    expert and a policy the same episode.
-    """
-    ep = Episode.start(initial, setting, rng)
-    trace = Trace()
-    while not ep.done:
-        if ep.out_of_steps:
-            trace.failure = f"out of steps ({ep.max_steps})"
+def rollout_batch(policy, prompts: Sequence[Prompt], initials: Sequence[State], setting: str,
+                  appear_seeds: Sequence[int]) -> list[EpisodeResult]:
+    """Roll a policy out closed loop in many episodes at once; one `act` call per step."""
+    eps = [Episode.start(s, setting, np.random.default_rng(seed)) for s, seed in zip(initials, appear_seeds)]
+    res = [EpisodeResult(M.Trace()) for _ in eps]
+    active = list(range(len(eps)))
+    while active:
+        still = []
+        for i in active:
+            if eps[i].done:
+                continue
+            if eps[i].out_of_steps:
+                res[i].trace.failure = f"out of steps ({eps[i].max_steps})"
+                continue
+            still.append(i)
+        active = still
+        if not active:
             break
-        a = policy.act(ep)
-        if a is None:
-            trace.failure = "stopped with the episode unfinished"
-            break
-        symbol = action_symbol(ep.state, a) if a.kind == "toggle" or _known(ep.state, a) else "?"
-        try:
-            ep.step(a)
-        except InfeasibleAction as e:
-            trace.failure = f"invalid action at step {ep.steps}: {a}: {e}"
-            break
-        trace.symbols.append(symbol)
-    trace.final_state = ep.state
-    return trace
-
-
-def _known(state: State, a: Action) -> bool:
-    return any(d.id == a.target for d in state.dishes)
+        decisions = policy.act([prompts[i] for i in active],
+                               [History(eps[i].state, eps[i].steps, res[i].actions) for i in active])
+        for i, d in zip(active, decisions):
+            ep, r = eps[i], res[i]
+            symbol = M.action_symbol(ep.state, d.action)
+            try:
+                ep.step(d.action)
+            except InfeasibleAction as e:
+                r.trace.failure = f"invalid action at step {ep.steps}: {d.action}: {e}"
+                r.invalid = True
+                continue
+            r.trace.symbols.append(symbol)
+            r.actions.append(d.action)
+        active = [i for i in active if res[i].trace.failure is None]
+    for e, r in zip(eps, res):
+        r.trace.final_state = e.state
+    return res
