@@ -25,6 +25,25 @@ def test_simulate_writes_a_report_and_images(tmp_path, capsys):
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("kind", ["session", "snapshots"])
+def test_simulate_with_a_prompt_reports_the_planners_decision(tmp_path, kind):
+    from ttp_drake.perception.demo import save_snapshots, snapshot_from_state
+    from ttp_drake.scene.models import MODELS_DIR
+    from ttp_drake.task.session import Session
+
+    prompt = MODELS_DIR.parent / "diagrams" / "prompt_default.json"
+    if kind == "snapshots":  # the same demonstration as a person's loading seen by the cameras
+        s = Session.load(prompt)
+        prompt = save_snapshots(tmp_path / "snaps.json", [snapshot_from_state(st.state) for st in s.steps]
+                                + [snapshot_from_state(s.final_state)])
+    out = tmp_path / "sim.json"
+    assert main(["simulate", "--duration", "0.2", "--prompt", str(prompt), "--json", str(out)]) == 0
+    report = json.loads(out.read_text())
+    assert report["decision"] == "toggle door"  # the dishwasher starts closed
+    assert report["perceived"] == sorted(d["category"] for d in report["dishes"])
+
+
+@pytest.mark.slow
 def test_simulate_records_meshcat_html(tmp_path):
     page = tmp_path / "rec.html"
     assert main(["simulate", "--duration", "0.1", "--record", str(page)]) == 0

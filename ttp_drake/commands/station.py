@@ -14,6 +14,11 @@ def register(sub) -> None:
     p.add_argument("--duration", type=float, default=2.0, metavar="S", help="simulated seconds")
     p.add_argument("--images", metavar="DIR", help="also save each camera's RGB and depth at the end")
     p.add_argument("--json", metavar="OUT", help="write the report as one JSON object")
+    p.add_argument("--prompt", metavar="FILE",
+                   help="a demonstration (session or snapshots file): add perception and the planner, "
+                        "and report the planner's decision on what the cameras see at the end")
+    p.add_argument("--checkpoint", metavar="DIR", default=None,
+                   help="planner checkpoint for --prompt (default: models/ttp)")
     p.set_defaults(run=run_simulate)
 
     d = sub.add_parser("diagram", help="write the station's system diagram as SVG (graphviz)")
@@ -47,22 +52,36 @@ def run_simulate(args) -> int:
     scenario = load_scenario(args.scenario, args.scenario_name)
     meshcat = make_meshcat() if (args.meshcat or args.record) else None
     t0 = time.perf_counter()
-    station = MakeStation(scenario, meshcat)
+    if args.prompt:
+        from ttp_drake.commands.demo import DEFAULT_CHECKPOINT
+        from ttp_drake.learning.evaluate import LearnedPolicy
+        from ttp_drake.perception.demo import load_prompt
+        from ttp_drake.planning import MakePlanningDiagram
+
+        prompt = load_prompt(args.prompt)
+        policy = LearnedPolicy.load(args.checkpoint or DEFAULT_CHECKPOINT)
+        parts = MakePlanningDiagram(scenario, policy, prompt, meshcat)
+        root, station = parts.diagram, parts.station
+    else:
+        root = station = MakeStation(scenario, meshcat)
     build_s = time.perf_counter() - t0
-    sim = Simulator(station)
-    ctx = sim.get_mutable_context()
-    fix_commands(station, ctx, scenario)
+    sim = Simulator(root)
+    root_ctx = sim.get_mutable_context()
+    if args.prompt:
+        root.GetInputPort("timestep").FixValue(root_ctx, [0])
+    fix_commands(root, root_ctx, scenario)  # the planning diagram exports the same input names
+    ctx = station.GetMyContextFromRoot(root_ctx)
     if meshcat is not None:
         meshcat.SetCameraPose([-0.9, 1.4, 1.5], [0.45, 0.1, 0.45])
         if args.meshcat:
             print(f"Meshcat: {meshcat.web_url()}")
         if args.record:
             meshcat_visualizer(station).StartRecording()
-    start = dish_poses(station, ctx)
+    start = dish_poses(station, root_ctx)
     t0 = time.perf_counter()
     sim.AdvanceTo(args.duration)
     sim_s = time.perf_counter() - t0
-    end = dish_poses(station, ctx)
+    end = dish_poses(station, root_ctx)
     report = {
         "scenario": str(args.scenario or "diagrams/default.yaml") + f"[{args.scenario_name}]",
         "duration_s": args.duration,
@@ -81,6 +100,13 @@ def run_simulate(args) -> int:
         "panda_q": station.GetOutputPort("panda.position_measured").Eval(ctx).tolist(),
         "hand_width_m": float(station.GetOutputPort("hand.state").Eval(ctx)[0]),
     }
+    if args.prompt:
+        perceived = root.GetOutputPort("observation").Eval(root_ctx)
+        decision = root.GetOutputPort("decision").Eval(root_ctx)
+        report["perceived"] = sorted(d.category for d in perceived.observation.dishes)
+        report["decision"] = str(decision.action)
+        print(f"perceived: {', '.join(report['perceived']) or 'nothing'}")
+        print(f"planner's next action: {decision.action}")
     if args.images:
         from pathlib import Path
 
