@@ -6,16 +6,19 @@ import tempfile
 import time
 from pathlib import Path
 
+from ttp_drake.scene.models import MODELS_DIR
+
 TARGETS = {"packing_efficiency": 0.95, "inverse_edit_distance": 0.95, "temporal_efficiency": 0.90,
            "category_accuracy": 0.98}
 
 
 def add_arguments(p) -> None:
-    p.add_argument("--preferences", default="models/ttp/training_preferences.yaml",
+    p.add_argument("--preferences", default=str(MODELS_DIR / "ttp" / "training_preferences.yaml"),
                    help="training preferences (default: the shipped checkpoint's)")
     p.add_argument("--sessions-per-preference", type=int, default=20)
     p.add_argument("--dynamic-sessions-per-preference", type=int, default=10)
-    p.add_argument("--config", default="models/ttp/train.yaml", help="model and training config")
+    p.add_argument("--config", default=str(MODELS_DIR / "ttp" / "train.yaml"),
+                   help="model and training config")
     p.add_argument("--max-minutes", type=float, default=None, help="override the config's time limit")
     p.add_argument("--eval-preferences", type=int, default=10,
                    help="unseen preferences of the closed-loop check after each validation")

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import argparse
 
+from ttp_drake.scene.models import MODELS_DIR
+
 SETTINGS = ("seen", "unseen_preferences", "more_objects", "dynamic")
 
 
@@ -25,7 +27,7 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def add_evaluate_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--checkpoint", default="models/ttp", help="checkpoint directory")
+    p.add_argument("--checkpoint", default=str(MODELS_DIR / "ttp"), help="checkpoint directory")
     p.add_argument("--setting", choices=SETTINGS, required=True)
     p.add_argument("--preferences", help="preference YAML to evaluate instead of the setting's own")
     p.add_argument("--num-preferences", type=int, default=20,
@@ -35,7 +37,7 @@ def add_evaluate_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", metavar="OUT", help="write the report as one JSON object")
     p.add_argument("--baselines", action="store_true",
                    help="also roll out the expert, random-feasible and GNN-IL policies")
-    p.add_argument("--gnn-checkpoint", default="models/ttp/baselines/gnn_il",
+    p.add_argument("--gnn-checkpoint", default=str(MODELS_DIR / "ttp" / "baselines" / "gnn_il"),
                    help="GNN-IL checkpoint for --baselines (skipped if absent)")
     p.add_argument("--update-card", action="store_true",
                    help="record the results in the checkpoint's card.json and card.md")

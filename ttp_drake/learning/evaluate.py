@@ -72,10 +72,10 @@ class LearnedPolicy:
         return cls(model, cfg, name or ("ttp" if cfg.kind == "ttp" else "gnn_il"), vocab)
 
     def _memory(self, prompts: Sequence[Prompt]):
+        if len(self._cache) > 4096:  # before choosing what to encode: every prompt must be in it after
+            self._cache.clear()
         missing = [p for p in prompts if id(p) not in self._cache or self._cache[id(p)][0] is not p]
         if missing:
-            if len(self._cache) > 4096:
-                self._cache.clear()
             enc = self.model.encode_prompt(collate([prompt_seq(p) for p in missing]))
             for i, p in enumerate(missing):
                 self._cache[id(p)] = (p, *(e[i] for e in enc))
