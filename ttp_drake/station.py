@@ -63,7 +63,7 @@ from pydrake.geometry import (
     MeshcatVisualizer,
     RenderEngineVtkParams,
 )
-from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.math import RigidTransform
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant
 from pydrake.multibody.tree import ModelInstanceIndex, PdControllerGains
@@ -129,13 +129,7 @@ def AddStationModels(plant: MultibodyPlant, scenario: Scenario) -> list[DishInfo
     parser = Parser(plant)
     parser.AddModels(str(model_path("kitchen/kitchen.sdf")))
     (dishwasher,) = parser.AddModels(str(model_path("dishwasher/dishwasher.sdf")))
-    (arm,) = parser.AddModels(str(model_path("panda/panda_arm.sdf")))
-    (hand,) = parser.AddModels(str(model_path("panda/panda_hand.sdf")))
-    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("panda_link0", arm),
-                     RigidTransform(list(layout.ROBOT_BASE_XYZ_M)))
-    plant.WeldFrames(plant.GetFrameByName("panda_link8", arm),
-                     plant.GetFrameByName("panda_hand", hand),
-                     RigidTransform(RotationMatrix.MakeZRotation(panda.HAND_YAW_RAD)))
+    arm, hand = panda.add_panda(plant)
     dishes = []
     for i, spawn in enumerate(dish_spawns(scenario)):
         (inst,) = Parser(plant, f"{DISH_PREFIX}{i}").AddModels(

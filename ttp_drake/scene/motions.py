@@ -13,13 +13,10 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.inverse_kinematics import InverseKinematics
-from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.solvers import Solve
 
 from ttp_drake.scene import panda
-from ttp_drake.scene.models import model_path
-from ttp_drake.task import layout
 
 # Hand pointing down, fingers closing along world y.
 R_WG_DOWN_Y = RotationMatrix(np.array([[-1.0, 0, 0], [0, 1.0, 0], [0, 0, -1.0]]))
@@ -42,14 +39,7 @@ class ArmModel:
 def arm_model() -> ArmModel:
     """A plant with the arm welded at the layout's base and the hand on its flange."""
     plant = MultibodyPlant(0.0)
-    parser = Parser(plant)
-    (arm,) = parser.AddModels(str(model_path("panda/panda_arm.sdf")))
-    (hand,) = parser.AddModels(str(model_path("panda/panda_hand.sdf")))
-    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("panda_link0", arm),
-                     RigidTransform(list(layout.ROBOT_BASE_XYZ_M)))
-    plant.WeldFrames(plant.GetFrameByName("panda_link8", arm),
-                     plant.GetFrameByName("panda_hand", hand),
-                     RigidTransform(RotationMatrix.MakeZRotation(panda.HAND_YAW_RAD)))
+    arm, hand = panda.add_panda(plant)
     plant.Finalize()
     return ArmModel(plant, plant.CreateDefaultContext(), arm,
                     plant.GetFrameByName("panda_hand_tcp", hand))

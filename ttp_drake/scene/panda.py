@@ -207,3 +207,23 @@ def _joint(name, kind, parent, child, axis, lo, hi, effort, velocity, damping=0.
         f"<effort>{effort:.6g}</effort><velocity>{velocity:.6g}</velocity></limit>"
         f"<dynamics><damping>{damping:.6g}</damping></dynamics></axis></joint>"
     )
+
+
+def add_panda(plant):
+    """Adds the shipped arm and hand to an unfinalized plant, the arm welded at the layout's
+    base and the hand on its flange; returns (arm, hand) model instances."""
+    from pydrake.math import RigidTransform, RotationMatrix
+    from pydrake.multibody.parsing import Parser
+
+    from ttp_drake.scene.models import model_path
+    from ttp_drake.task import layout
+
+    parser = Parser(plant)
+    (arm,) = parser.AddModels(str(model_path("panda/panda_arm.sdf")))
+    (hand,) = parser.AddModels(str(model_path("panda/panda_hand.sdf")))
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("panda_link0", arm),
+                     RigidTransform(list(layout.ROBOT_BASE_XYZ_M)))
+    plant.WeldFrames(plant.GetFrameByName("panda_link8", arm),
+                     plant.GetFrameByName("panda_hand", hand),
+                     RigidTransform(RotationMatrix.MakeZRotation(HAND_YAW_RAD)))
+    return arm, hand
