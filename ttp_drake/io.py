@@ -40,3 +40,31 @@ def write_text_atomic(path: str | os.PathLike, text: str) -> Path:
 
 def write_json_atomic(path: str | os.PathLike, obj: object) -> Path:
     return write_text_atomic(path, json.dumps(obj, indent=1) + "\n")
+
+
+def read_json(path: str | os.PathLike, what: str):
+    """The parsed JSON file; a missing/unreadable file or bad JSON is one UserError line."""
+    from ttp_drake.errors import UserError
+
+    path = Path(path)
+    try:
+        return json.loads(path.read_text())
+    except OSError as e:
+        raise UserError(f"{path}: cannot read {what}: {e.strerror}") from None
+    except json.JSONDecodeError as e:
+        raise UserError(f"{path}: not valid JSON: {e.msg} at line {e.lineno}") from None
+
+
+def read_yaml(path: str | os.PathLike, what: str):
+    """The parsed YAML file (safe loader); a read or syntax error is one UserError line."""
+    import yaml
+
+    from ttp_drake.errors import UserError
+
+    path = Path(path)
+    try:
+        return yaml.safe_load(path.read_text())
+    except OSError as e:
+        raise UserError(f"{path}: cannot read {what}: {e.strerror}") from None
+    except yaml.YAMLError as e:
+        raise UserError(f"{path}: not valid YAML: {str(e).splitlines()[0]}") from None

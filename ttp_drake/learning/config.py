@@ -19,6 +19,7 @@ from typing import Any
 import yaml
 
 from ttp_drake.errors import UserError, field_error
+from ttp_drake.io import read_yaml
 
 CHOICES: dict[str, tuple[str, ...]] = {
     "kind": ("ttp", "gnn"),
@@ -146,14 +147,7 @@ def from_dict(data: Any, source: str = "<config>") -> Config:
 
 
 def load(path: str | Path) -> Config:
-    path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except OSError as e:
-        raise UserError(f"{path}: cannot read config: {e.strerror}") from None
-    except yaml.YAMLError as e:
-        raise UserError(f"{path}: not valid YAML: {str(e).splitlines()[0]}") from None
-    return from_dict(data, str(path))
+    return from_dict(read_yaml(path, "config"), str(path))
 
 
 def load_model_config(path: str | Path) -> ModelConfig:

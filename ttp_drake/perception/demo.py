@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from ttp_drake.errors import UserError, field_error
-from ttp_drake.io import write_json_atomic
+from ttp_drake.io import read_json, write_json_atomic
 from ttp_drake.perception.observation import nearest_candidate
 from ttp_drake.task.categories import CATEGORY_NAMES
 from ttp_drake.task.layout import RACKS
@@ -85,12 +85,7 @@ def save_snapshots(path: str | Path, snapshots: list[Snapshot]) -> Path:
 
 def load_snapshots(path: str | Path, min_count: int = 2) -> list[Snapshot]:
     path = Path(path)
-    try:
-        data = json.loads(path.read_text())
-    except OSError as e:
-        raise UserError(f"{path}: cannot read snapshots: {e.strerror}") from None
-    except json.JSONDecodeError as e:
-        raise UserError(f"{path}: not valid JSON: {e.msg} at line {e.lineno}") from None
+    data = read_json(path, "snapshots")
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise field_error(path, "format", data.get("format") if isinstance(data, dict) else data,
                           f"not a snapshots file (expected {FORMAT!r})")

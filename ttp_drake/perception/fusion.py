@@ -66,6 +66,19 @@ class Cloud:
         return Cloud(self.xyz[mask], self.rgb[mask], self.area[mask])
 
 
+def _valid_depth(depth: np.ndarray, K: Intrinsics, z_range_m: tuple[float, float],
+                 stride: int) -> tuple[np.ndarray, np.ndarray]:
+    """The strided depth image (H', W') and the mask of its usable pixels."""
+    depth = np.asarray(depth, dtype=np.float32)
+    if depth.ndim == 3:
+        depth = depth[..., 0]
+    if depth.shape != (K.height, K.width):
+        raise ValueError(f"depth image is {depth.shape[1]}x{depth.shape[0]}, intrinsics say "
+                         f"{K.width}x{K.height}")
+    d = depth[::stride, ::stride]
+    return d, np.isfinite(d) & (d > max(z_range_m[0], 0.0)) & (d < z_range_m[1])
+
+
 def depth_to_points_C(depth: np.ndarray, K: Intrinsics, rgb: np.ndarray | None = None,
                       z_range_m: tuple[float, float] = (0.0, np.inf),
                       stride: int = 1) -> tuple[np.ndarray, np.ndarray]:
@@ -75,15 +88,8 @@ def depth_to_points_C(depth: np.ndarray, K: Intrinsics, rgb: np.ndarray | None =
     kept pixels come back in [0, 1] (zeros without an image). `stride` keeps every n-th
     row and column (a cheap downsample before the voxel grid).
     """
-    depth = np.asarray(depth, dtype=np.float32)
-    if depth.ndim == 3:
-        depth = depth[..., 0]
-    if depth.shape != (K.height, K.width):
-        raise ValueError(f"depth image is {depth.shape[1]}x{depth.shape[0]}, intrinsics say "
-                         f"{K.width}x{K.height}")
-    d = depth[::stride, ::stride]
+    d, ok = _valid_depth(depth, K, z_range_m, stride)
     v, u = np.mgrid[0:K.height:stride, 0:K.width:stride]
-    ok = np.isfinite(d) & (d > max(z_range_m[0], 0.0)) & (d < z_range_m[1])
     z = d[ok].astype(float)
     x = (u[ok] - K.cx) * z / K.fx
     y = (v[ok] - K.cy) * z / K.fy
@@ -128,14 +134,7 @@ def camera_cloud_W(depth: np.ndarray, rgb: np.ndarray | None, K: Intrinsics, X_W
                    z_range_m: tuple[float, float] = (0.0, np.inf), stride: int = 1) -> Cloud:
     """One camera's images to a coloured cloud in the world frame (not cropped); the same
     points as `transform_points(X_WC, depth_to_points_C(...))`, from cached rays."""
-    depth = np.asarray(depth, dtype=np.float32)
-    if depth.ndim == 3:
-        depth = depth[..., 0]
-    if depth.shape != (K.height, K.width):
-        raise ValueError(f"depth image is {depth.shape[1]}x{depth.shape[0]}, intrinsics say "
-                         f"{K.width}x{K.height}")
-    d = depth[::stride, ::stride]
-    ok = np.isfinite(d) & (d > max(z_range_m[0], 0.0)) & (d < z_range_m[1])
+    d, ok = _valid_depth(depth, K, z_range_m, stride)
     T = X_WC.GetAsMatrix4() if hasattr(X_WC, "GetAsMatrix4") else np.asarray(X_WC, dtype=float)
     # float32 until the crop: a camera's millimetres need no more, and it halves the traffic.
     p_W = rays_W(K, T, stride)[ok] * d[ok][:, None] + T[:3, 3].astype(np.float32)

@@ -32,6 +32,7 @@ from pathlib import Path
 import yaml
 
 from ttp_drake.errors import UserError, field_error
+from ttp_drake.io import read_yaml
 from ttp_drake.task.categories import CATEGORY_NAMES
 
 _CODE = {
@@ -128,14 +129,7 @@ def from_dict(d: object, source: str = "<preference>") -> Preference:
 def load(path: str | Path) -> list[Preference]:
     """Load a preference file holding one preference or a list of them."""
     path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as e:
-        raise UserError(f"{path}: cannot read preference file: {e.strerror}") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as e:
-        raise UserError(f"{path}: not valid YAML: {str(e).splitlines()[0]}") from None
+    data = read_yaml(path, "preference file")
     items = data if isinstance(data, list) else [data]
     if not items:
         raise UserError(f"{path}: holds no preference")

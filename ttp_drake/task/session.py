@@ -10,14 +10,13 @@ atomically (temporary file, then rename).
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from ttp_drake.errors import UserError, field_error
-from ttp_drake.io import write_json_atomic
+from ttp_drake.io import read_json, write_json_atomic
 from ttp_drake.task import preferences as prefs_mod
 from ttp_drake.task.categories import CATEGORY_NAMES
 from ttp_drake.task.episode import MAX_STEPS, Episode
@@ -69,14 +68,7 @@ class Session:
 
     @staticmethod
     def load(path: str | Path) -> Session:
-        path = Path(path)
-        try:
-            data = json.loads(path.read_text())
-        except OSError as e:
-            raise UserError(f"{path}: cannot read session: {e.strerror}") from None
-        except json.JSONDecodeError as e:
-            raise UserError(f"{path}: not valid JSON: {e.msg} at line {e.lineno}") from None
-        return from_json(data, str(path))
+        return from_json(read_json(path, "session"), str(path))
 
 
 def _require(d: dict, key: str, types, where: str):
