@@ -105,13 +105,17 @@ def _rack_joint_dofs(plant):
 
 @pytest.mark.slow
 def test_dishes_stay_in_the_racks_while_they_slide():
-    """A cup in the top rack and a bowl in the bottom rack ride the racks in and out."""
+    """A cup and a small plate (on edge, between tines) in the top rack, a bowl and a big plate
+    in the bottom rack ride the racks in and out."""
     out = {r: layout.rack(r).travel_m for r in layout.RACKS}
-    cup = layout.candidates("top", "cup")[4]
-    bowl = layout.candidates("bottom", "big_bowl")[1]
+    load = {"top": [("cup", 4), ("small_plate", 2)], "bottom": [("big_bowl", 1), ("big_plate", 3)]}
+    spawns = []
+    for r, dishes in load.items():
+        for cat, i in dishes:
+            p = layout.dish_in_rack_pose_W(layout.candidates(r, cat)[i], True)
+            spawns.append(_spawn(cat, p[:3], quat=p[3:]))
     s = Scenario(
-        dishes=[_spawn("cup", layout.dish_in_rack_pose_W(cup, True)[:3]),
-                _spawn("big_bowl", layout.dish_in_rack_pose_W(bowl, True)[:3])],
+        dishes=spawns,
         dishwasher=DishwasherInit(door_rad=layout.DISHWASHER.door_open_rad,
                                   top_rack_m=out["top"], bottom_rack_m=out["bottom"]),
     )
@@ -121,21 +125,20 @@ def test_dishes_stay_in_the_racks_while_they_slide():
     dofs = _rack_joint_dofs(plant)
     dw = plant.GetModelInstanceByName("dishwasher")
     racks = {r: plant.GetBodyByName(f"{r}_rack", dw) for r in layout.RACKS}
-    names = {d.category: d.name for d in station_dishes(station)}
-    in_rack = {"top": names["cup"], "bottom": names["big_bowl"]}
+    names = [d.name for d in station_dishes(station)]
+    in_rack = dict(zip(names, [r for r, dishes in load.items() for _ in dishes]))
 
     def X_RO():
         poses = dish_poses(station, ctx)
-        return {r: plant.EvalBodyPoseInWorld(pc, racks[r]).inverse() @ poses[in_rack[r]]
-                for r in layout.RACKS}
+        return {n: plant.EvalBodyPoseInWorld(pc, racks[r]).inverse() @ poses[n] for n, r in in_rack.items()}
 
-    sim.AdvanceTo(0.3)
+    sim.AdvanceTo(0.5)  # the plates lean onto their tines
     start = X_RO()
     # Drive both rack joints with a force (a PD on the joint) through out -> in -> out.
-    plan = [(0.3, 1.0), (1.5, 0.0), (2.0, 0.0), (3.2, 1.0), (3.6, 1.0)]
+    plan = [(0.5, 1.0), (1.7, 0.0), (2.2, 0.0), (3.4, 1.0), (3.8, 1.0)]
     force_port = plant.get_applied_generalized_force_input_port()
     lowest = {r: 1.0 for r in layout.RACKS}
-    t = 0.3
+    t = 0.5
     while t < plan[-1][0]:
         t += 0.01
         for (t0, a), (t1, b) in zip(plan, plan[1:]):
@@ -153,10 +156,12 @@ def test_dishes_stay_in_the_racks_while_they_slide():
         sim.AdvanceTo(t)
     assert all(v < 0.05 for v in lowest.values()), f"racks did not go in: {lowest}"
     end = X_RO()
-    for r in layout.RACKS:
-        moved = np.linalg.norm(end[r].translation() - start[r].translation())
-        assert moved < 0.01, f"the dish in the {r} rack moved {moved * 1000:.1f} mm in the rack"
-        assert end[r].translation()[2] == pytest.approx(start[r].translation()[2], abs=0.003)
+    for n, r in in_rack.items():
+        moved = np.linalg.norm(end[n].translation() - start[n].translation())
+        assert moved < 0.01, f"{n} in the {r} rack moved {moved * 1000:.1f} mm in the rack"
+        assert end[n].translation()[2] == pytest.approx(start[n].translation()[2], abs=0.003), n
+        turned = (end[n].rotation().inverse() @ start[n].rotation()).ToAngleAxis().angle()
+        assert turned < np.radians(3), f"{n} in the {r} rack turned {np.degrees(turned):.1f} deg"
 
 
 def _grasp_points(cat: str, c: np.ndarray):
@@ -586,14 +591,27 @@ def test_every_rack_candidate_is_within_reach():
 
 
 @pytest.mark.slow
-def test_tray_stands_on_edge_at_its_rack_candidate():
-    """A tray at an on-edge candidate (layout.STAND_ON_EDGE) stays standing on its wall."""
-    cand = layout.candidates("bottom", "tray")[3]
-    p = layout.dish_in_rack_pose_W(cand, False)
-    station, sim, ctx = _sim(Scenario(dishes=[_spawn("tray", p[:3], quat=p[3:])]))
-    name = station_dishes(station)[0].name
-    X0 = dish_poses(station, ctx)[name]
-    sim.AdvanceTo(1.0)
-    X1 = dish_poses(station, ctx)[name]
-    assert np.linalg.norm(X1.translation() - X0.translation()) < 0.002
-    assert (X1.rotation().inverse() @ X0.rotation()).ToAngleAxis().angle() < 0.01
+@pytest.mark.parametrize("rack", layout.RACKS)
+def test_on_edge_dishes_stand_at_their_rack_candidates(rack):
+    """A tray stands on its own wall; small and big plates, in the four slots of the tine zone,
+    lean a few degrees onto a row of tines and stay standing."""
+    # small plates: back of slot 1, front of slot 4; big plates: back of slot 2, front of slot 3
+    picks = [("tray", 3), ("small_plate", 0), ("small_plate", 19), ("big_plate", 1), ("big_plate", 6)]
+    spawns = []
+    for cat, i in picks:
+        p = layout.dish_in_rack_pose_W(layout.candidates(rack, cat)[i], False)
+        spawns.append(_spawn(cat, p[:3], quat=p[3:]))
+    station, sim, ctx = _sim(Scenario(dishes=spawns))
+    names = [d.name for d in station_dishes(station)]
+    X0 = dish_poses(station, ctx)
+    sim.AdvanceTo(1.5)
+    X1 = dish_poses(station, ctx)
+    assert len({layout.candidates(rack, c)[i].xy_m for c, i in picks}) == len(picks)
+    for (cat, _), n in zip(picks, names):
+        moved = np.linalg.norm(X1[n].translation() - X0[n].translation())
+        lean = np.degrees((X1[n].rotation().inverse() @ X0[n].rotation()).ToAngleAxis().angle())
+        if cat == "tray":
+            assert moved < 0.002 and lean < 0.6, (n, moved, lean)
+        else:  # settles onto the rim's flats, leans onto the tines 4.5 mm away
+            assert moved < 0.015 and lean < 8.0, (n, moved, lean)
+            assert X1[n].rotation().matrix()[2, 1] > np.cos(np.radians(8)), f"{n} is not on edge"

@@ -48,3 +48,33 @@ def test_pulled_out_rack_moves_its_dish_towards_the_robot():
     p_in, p_out = layout.dish_in_rack_pose_W(c, False), layout.dish_in_rack_pose_W(c, True)
     assert p_in[0] - p_out[0] == pytest.approx(layout.rack("bottom").travel_m)
     assert p_out[2] == pytest.approx(layout.rack("bottom").floor_z_m + 0.050)
+
+
+@pytest.mark.parametrize("rack", layout.RACKS)
+def test_plates_stand_between_tine_rows_and_the_rest_clear_of_them(rack):
+    rows = layout.tine_rows_y(rack)
+    zone = layout.tine_zone(rack)
+    for cat in CATEGORY_NAMES:
+        for c in layout.candidates(rack, cat):
+            f = c.footprint
+            if cat in layout.IN_TINES:
+                below = max(y for y in rows if y < c.xy_m[1])
+                above = min(y for y in rows if y > c.xy_m[1])
+                assert f.y_min - below >= layout.TINE_WIDTH_M / 2 + 0.002, (cat, c)
+                assert above - f.y_max >= layout.TINE_WIDTH_M / 2 + 0.002, (cat, c)
+            else:
+                assert f.y_max + layout.TINE_WIDTH_M / 2 <= zone.y_min, (cat, c)
+
+
+@pytest.mark.parametrize("cat,count", [("cup", 8), ("small_bowl", 4), ("big_bowl", 4),
+                                       ("big_plate", 4), ("small_plate", 8), ("tray", 8)])
+def test_a_rack_packs_a_realistic_number_of_one_category(cat, count):
+    from ttp_drake.task.state import Action, Dish, State
+
+    s = State(dishes=[Dish(i, cat) for i in range(12)], door_open=True,
+              rack_out={"top": True, "bottom": False})
+    placed = 0
+    while free := s.remaining_candidates("top", cat):
+        s.apply(Action("place", placed, "top", free[0].index))
+        placed += 1
+    assert placed == count

@@ -4,7 +4,8 @@ Dishwasher: a tub (welded to the world), a door on a revolute joint at the hinge
 (0 closed, `door_open_rad` lying flat, opening towards the robot), and two racks on prismatic
 joints along -x (0 pushed in, `travel_m` pulled out). Each rack frame is the centre of its
 floor's top surface when pushed in, so `layout.dish_in_rack_pose_W` is a pose in the real rack.
-Door and rack have a handle bar on standoffs with a gap a finger pad fits into. Model frames
+Door and rack have a handle bar on standoffs with a gap a finger pad fits into; each rack has
+rows of tines over its tine zone, for plates to lean on. Model frames
 are the world frame; every number comes from the layout module.
 """
 
@@ -18,6 +19,7 @@ RACK_WIRE_M = 0.006
 HANDLE_BAR_M = 0.012
 HANDLE_GAP_M = 0.03  # standoff length: the bar's distance from the surface it is mounted on
 HANDLE_LEN_M = 0.16
+TINE_SPACING_M = 0.05  # between the tines of a row
 # The bottom rack's bar stands higher on its posts, within the Panda's reach when pushed in.
 RACK_HANDLE_GAP_M = {"top": HANDLE_GAP_M, "bottom": 0.09}
 DOOR_DAMPING = 2.0  # N m s / rad: the door stays where it is left
@@ -85,7 +87,19 @@ def rack_parts(name: str) -> list[Part]:
         _box("wall_left", (dx, w, h), (0, dy / 2 + w / 2, h / 2), _RACK),
         _box("wall_right", (dx, w, h), (0, -dy / 2 - w / 2, h / 2), _RACK),
     ]
-    return parts + _handle("handle", (-dx / 2 - w / 2, 0, h), "+z", gap_m=RACK_HANDLE_GAP_M[name])
+    return parts + tine_parts(name) + _handle("handle", (-dx / 2 - w / 2, 0, h), "+z",
+                                              gap_m=RACK_HANDLE_GAP_M[name])
+
+
+def tine_parts(name: str) -> list[Part]:
+    """Rows of upright tines along the rack's depth (x), at `layout.tine_rows_y`: a plate
+    standing in a slot between two rows leans a few degrees onto one of them."""
+    zone = layout.tine_zone(name)
+    w, h = layout.TINE_WIDTH_M, layout.TINE_HEIGHT_M
+    n = int(round((zone.x_max - zone.x_min) / TINE_SPACING_M))
+    xs = [zone.x_min + (i + 0.5) * (zone.x_max - zone.x_min) / n for i in range(n)]
+    return [_box(f"tine_{r}_{i}", (w, w, h), (x, y, h / 2), _RACK)
+            for r, y in enumerate(layout.tine_rows_y(name)) for i, x in enumerate(xs)]
 
 
 def dishwasher_sdf() -> str:

@@ -18,11 +18,21 @@ import numpy as np
 from ttp_drake.task.categories import CATEGORY_NAMES, category
 
 RACKS: tuple[str, ...] = ("top", "bottom")
-# Plates and trays stand on edge between the rack's tines, as in a real dishwasher (their
-# face normal along the rack's y axis); cups, glasses and bowls stand upright.
+# Plates and trays stand on edge (their face normal along the rack's y axis); cups, glasses
+# and bowls stand upright. A tray (6.6 cm thick) stands on its own wall; a plate, 2-3 cm thick
+# and as tall as it is wide, needs rows of tines to lean on, as in a real dishwasher.
 STAND_ON_EDGE: tuple[str, ...] = ("small_plate", "big_plate", "tray")
+IN_TINES: tuple[str, ...] = ("small_plate", "big_plate")
 _ON_EDGE_Q = (math.sqrt(0.5), math.sqrt(0.5), 0.0, 0.0)  # +90 deg about x: face normal -> y
 MAX_DISHES_PER_RACK = 8
+# Each rack's +y side is a tine zone: TINE_SLOTS slots between rows of tines TINE_PITCH_M
+# apart, the plates' only place; everything else stands in the rest of the rack. Four slots
+# leave the rest wide enough for two columns of big bowls.
+TINE_PITCH_M = 0.04
+TINE_SLOTS = 4
+TINE_WIDTH_M = 0.005
+TINE_HEIGHT_M = 0.09
+CLEARANCE_M = 0.005  # between neighbouring dishes, and between a dish and a tine
 
 
 @dataclass(frozen=True)
@@ -129,33 +139,68 @@ class Candidate:
         return Box2(x - hx, x + hx, y - hy, y + hy)
 
 
-def _grid(length: float, half: float, stride: float) -> list[float]:
-    span = length / 2 - half
+def _grid(lo: float, hi: float, half: float) -> list[float]:
+    """Centres of a dish of half-width `half` inside [lo, hi], half a footprint (plus half the
+    clearance) apart, so every other centre packs dishes side by side."""
+    span = (hi - lo) / 2 - half
     if span < 0:
         return []
+    stride = half + CLEARANCE_M / 2
     n = int(math.floor(2 * span / stride + 1e-9)) + 1
-    offset = (2 * span - (n - 1) * stride) / 2  # centre the grid in the rack
-    return [-span + offset + i * stride for i in range(n)]
+    offset = (2 * span - (n - 1) * stride) / 2  # centre the grid in the zone
+    mid = (lo + hi) / 2
+    return [mid - span + offset + i * stride for i in range(n)]
+
+
+def tine_zone(rack_name: str) -> Box2:
+    """The plates' part of a rack's floor, in the rack frame: its +y side, TINE_SLOTS slots wide."""
+    dx, dy = rack(rack_name).inner_size_m
+    return Box2(-dx / 2, dx / 2, dy / 2 - TINE_SLOTS * TINE_PITCH_M, dy / 2)
+
+
+def upright_zone(rack_name: str) -> Box2:
+    """The rest of the floor, clear of the first row of tines: cups, glasses, bowls, trays."""
+    dx, dy = rack(rack_name).inner_size_m
+    edge = tine_zone(rack_name).y_min - TINE_WIDTH_M / 2 - CLEARANCE_M
+    return Box2(-dx / 2, dx / 2, -dy / 2, edge)
+
+
+def tine_rows_y(rack_name: str) -> tuple[float, ...]:
+    """Rack-frame y of the rows of tines: the zone's inner edge, between slots, and along the
+    side wall (which is lower than a plate's lean)."""
+    z = tine_zone(rack_name)
+    rows = [z.y_min + k * TINE_PITCH_M for k in range(TINE_SLOTS)]
+    return (*rows, z.y_max - TINE_WIDTH_M / 2)
+
+
+def tine_slots_y(rack_name: str) -> tuple[float, ...]:
+    z = tine_zone(rack_name)
+    return tuple(z.y_min + (k + 0.5) * TINE_PITCH_M for k in range(TINE_SLOTS))
 
 
 @cache
 def candidates(rack_name: str, category_name: str) -> tuple[Candidate, ...]:
     """The placement candidates of a category in a rack, in the expert's raster order.
 
-    A grid at half the dish's footprint (at least 8 cm, the tine pitch): neighbouring candidates overlap, so
-    a placed dish removes several, as in the original code (no fixed slots). Order: back of
-    the rack first (far from the robot, +x), then left to right (-y to +y).
+    Plates stand in the tine zone's slots, anywhere along a slot; every other category on a
+    grid over the upright zone. Along a grid, neighbouring candidates overlap, so a placed
+    dish removes several, as in the original code (no fixed places). Order: back of the rack
+    first (far from the robot, +x), then left to right (-y to +y).
     """
-    spec = rack(rack_name)
     probe = Candidate(0, rack_name, category_name, (0.0, 0.0))
     hx, hy, _ = probe.half_extents_m
-    xs = _grid(spec.inner_size_m[0], hx, max(hx, 0.08))
-    ys = _grid(spec.inner_size_m[1], hy, max(hy, 0.08))
+    if category_name in IN_TINES:
+        zone = tine_zone(rack_name)
+        ys = [y for y in tine_slots_y(rack_name) if y + hy <= zone.y_max]
+    else:
+        zone = upright_zone(rack_name)
+        ys = _grid(zone.y_min, zone.y_max, hy)
+    xs = _grid(zone.x_min, zone.x_max, hx)
     poses = [(x, y) for x in sorted(xs, reverse=True) for y in ys]
     return tuple(Candidate(i, rack_name, category_name, p) for i, p in enumerate(poses))
 
 
-def overlaps(a: Box2, b: Box2, clearance_m: float = 0.005) -> bool:
+def overlaps(a: Box2, b: Box2, clearance_m: float = CLEARANCE_M) -> bool:
     return not (
         a.x_max + clearance_m <= b.x_min
         or b.x_max + clearance_m <= a.x_min
