@@ -14,6 +14,15 @@ def make_data(out: Path, num_prefs: int = 2, sessions: int = 3, seed: int = 0) -
     return out
 
 
+def tiny_checkpoint(root: Path, num_prefs: int = 2, sessions: int = 3, updates: int = 10) -> Path:
+    """A tiny TTP checkpoint at root/ck, trained briefly on fresh sessions in root/data."""
+    from ttp_drake.learning.train import Trainer
+
+    data = make_data(root / "data", num_prefs, sessions)
+    Trainer(data, root / "ck", tiny_config(max_updates=updates, val_every=updates), progress=False).run()
+    return root / "ck"
+
+
 def tiny_config(**train) -> Config:
     model = ModelConfig(category_dim=16, pose_dim=32, temporal_dim=8, marker_dim=8, ff_dim=64,
                         num_slots=8, pose_bands=8, category_bands=6, memory="slots+tokens",

@@ -89,7 +89,8 @@ def test_evaluate_command_writes_the_report(ckpt, tmp_path):
     rc = cli.main(["evaluate", "--checkpoint", str(ckpt), "--setting", "more_objects", "--num-preferences",
                    "2", "--episodes", "1", "--baselines", "--json", str(out), "--no-progress",
                    "--update-card",
-                   "--gnn-checkpoint", str(tmp_path / "no-gnn")])
+                   "--gnn-checkpoint", str(tmp_path / "no-gnn"),
+                   "--gnn-rl-checkpoint", str(tmp_path / "no-gnn-rl")])
     assert rc == 0
     rep = json.loads(out.read_text())
     for k in ("packing_efficiency", "inverse_edit_distance", "temporal_efficiency", "category_accuracy"):

@@ -6,7 +6,8 @@ import argparse
 
 
 def register(sub) -> None:
-    t = sub.add_parser("train", help="train the TTP planner (or the GNN baseline) on sessions",
+    t = sub.add_parser("train", help="train the TTP planner or the GNN-IL baseline on sessions, or the "
+                                      "GNN-RL baseline by REINFORCE (--algorithm reinforce)",
                        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
 
     def run_train(args):

@@ -8,8 +8,10 @@ written atomically.
 
 from __future__ import annotations
 
+import csv
 import io
 import json
+from collections.abc import Sequence
 from pathlib import Path
 
 import torch
@@ -20,7 +22,7 @@ from torch import nn
 from ttp_drake.errors import UserError
 from ttp_drake.io import write_bytes_atomic, write_json_atomic, write_text_atomic
 from ttp_drake.learning import config as config_mod
-from ttp_drake.learning.config import Config, ModelConfig
+from ttp_drake.learning.config import Config, ModelConfig, RLConfig
 from ttp_drake.learning.model import build
 
 MODEL_FILE = "model.safetensors"
@@ -35,7 +37,7 @@ def save_model(out: Path, model: nn.Module) -> None:
     write_bytes_atomic(out / MODEL_FILE, st_save(sd))
 
 
-def save_config(out: Path, cfg: Config) -> None:
+def save_config(out: Path, cfg: Config | RLConfig) -> None:
     write_text_atomic(out / CONFIG_FILE, config_mod.to_yaml(cfg))
 
 
@@ -83,6 +85,36 @@ def load_state(out: Path) -> dict | None:
     return torch.load(p, weights_only=True, map_location="cpu")
 
 
+def write_history(out: Path, rows: Sequence[dict], fields: Sequence[str]) -> None:
+    """The training curves as `history.csv` (one row per validation; missing values empty)."""
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=list(fields))
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: r.get(k, "") for k in fields})
+    write_text_atomic(out / "history.csv", buf.getvalue())
+
+
+def subplots(ncols: int):
+    """A matplotlib (figure, axes) on the Agg backend, for `write_png`."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt.subplots(1, ncols, figsize=(4.5 * ncols, 3.5))
+
+
+def write_png(path: Path, fig) -> None:
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    png = io.BytesIO()
+    fig.savefig(png, format="png", dpi=90)
+    plt.close(fig)
+    write_bytes_atomic(path, png.getvalue())
+
+
 def write_card(out: Path, card: dict) -> None:
     write_json_atomic(out / CARD_JSON, card)
     write_text_atomic(out / CARD_MD, card_markdown(card))
@@ -99,24 +131,11 @@ def card_markdown(card: dict) -> str:
     m = card.get("model", {})
     lines += ["## Model", "", f"- kind: {m.get('kind')}, parameters: {card.get('parameters')}",
               f"- config: `config.yaml` (instance embedding {card.get('d_model')})", ""]
-    d = card.get("data", {})
-    lines += ["## Training data", "",
-              f"- data directory: `{d.get('dir')}`",
-              f"- sessions: {d.get('sessions')} ({d.get('train_sessions')} train, "
-              f"{d.get('val_sessions')} validation), decisions: {d.get('decisions')}",
-              f"- training preferences ({len(d.get('train_preferences', []))}): "
-              + ", ".join(d.get("train_preferences", [])[:12])
-              + (" ..." if len(d.get("train_preferences", [])) > 12 else ""),
-              f"- validation split: {d.get('val_split')}; validation preferences: "
-              + ", ".join(d.get("val_preferences", [])[:12]),
-              "- unseen-test preferences (preferences.unseen_test()) used in training: "
-              + str(d.get("unseen_test_used", "unknown")), ""]
     t = card.get("training", {})
-    lines += ["## Training", "", f"- optimiser: {t.get('optimizer')}, updates: {t.get('updates')}, "
-              f"epochs: {_fmt(t.get('epochs'))}, wall time: {_fmt(t.get('elapsed_s'))} s, "
-              f"threads: {t.get('threads')}, processes: {t.get('world_size')}",
-              f"- stopped because: {t.get('stop_reason')}",
-              f"- best validation: {json.dumps(t.get('best_val', {}))}", ""]
+    if t.get("algorithm") == "reinforce":
+        lines += _reinforce_lines(card)
+    else:
+        lines += _imitation_lines(card)
     cmds = card.get("commands", [])
     if cmds:
         lines += ["## Commands", ""] + [f"    {c}" for c in cmds] + [""]
@@ -135,3 +154,44 @@ def card_markdown(card: dict) -> str:
     if card.get("notes"):
         lines += ["## Notes", ""] + [f"- {n}" for n in card["notes"]] + [""]
     return "\n".join(lines)
+
+
+def _imitation_lines(card: dict) -> list[str]:
+    d = card.get("data", {})
+    lines = ["## Training data", "",
+             f"- data directory: `{d.get('dir')}`",
+             f"- sessions: {d.get('sessions')} ({d.get('train_sessions')} train, "
+             f"{d.get('val_sessions')} validation), decisions: {d.get('decisions')}",
+             f"- training preferences ({len(d.get('train_preferences', []))}): "
+             + ", ".join(d.get("train_preferences", [])[:12])
+             + (" ..." if len(d.get("train_preferences", [])) > 12 else ""),
+             f"- validation split: {d.get('val_split')}; validation preferences: "
+             + ", ".join(d.get("val_preferences", [])[:12]),
+             "- unseen-test preferences (preferences.unseen_test()) used in training: "
+             + str(d.get("unseen_test_used", "unknown")), ""]
+    t = card.get("training", {})
+    lines += ["## Training", "", f"- optimiser: {t.get('optimizer')}, updates: {t.get('updates')}, "
+             f"epochs: {_fmt(t.get('epochs'))}, wall time: {_fmt(t.get('elapsed_s'))} s, "
+             f"threads: {t.get('threads')}, processes: {t.get('world_size')}",
+             f"- stopped because: {t.get('stop_reason')}",
+             f"- best validation: {json.dumps(t.get('best_val', {}))}", ""]
+    return lines
+
+
+def _reinforce_lines(card: dict) -> list[str]:
+    d, t, r = card.get("data", {}), card.get("training", {}), card.get("reward", {})
+    prefs = d.get("train_preferences", [])
+    rv, bv = t.get("random_val", {}), t.get("best_val", {})
+    return ["## Training (REINFORCE in the task domain: no sessions, no expert)", "",
+            f"- episodes sampled: {d.get('episodes')}, decisions: {d.get('decisions')}",
+            f"- training preferences ({len(prefs)}): " + ", ".join(prefs[:12])
+            + (" ..." if len(prefs) > 12 else ""),
+            "- unseen-test preferences (preferences.unseen_test()) used in training: "
+            + str(d.get("unseen_test_used", "unknown")),
+            f"- reward: {r.get('paper')}",
+            f"- shaping beyond the paper: {r.get('shaping')}",
+            f"- optimiser: {t.get('optimizer')}, updates: {t.get('updates')}, wall time: "
+            f"{_fmt(t.get('elapsed_s'))} s, threads: {t.get('threads')}",
+            f"- stopped because: {t.get('stop_reason')}",
+            f"- best greedy validation ({t.get('val_episodes')} fixed episodes): {json.dumps(bv)}",
+            f"- random-feasible policy on the same episodes: {json.dumps(rv)}", ""]

@@ -11,11 +11,16 @@ SETTINGS = ("seen", "unseen_preferences", "more_objects", "dynamic")
 
 
 def add_train_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--data", required=True, help="directory of sessions (ttp-drake generate --out)")
+    p.add_argument("--algorithm", choices=("imitation", "reinforce"), default="imitation",
+                   help="imitation: TTP or GNN-IL on expert sessions (--data); reinforce: the GNN-RL "
+                        "baseline by policy gradient on task-domain rollouts (--preferences, no data)")
+    p.add_argument("--data", help="directory of sessions (ttp-drake generate --out); imitation only")
     p.add_argument("--out", required=True, help="checkpoint directory to write")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoint's trainer state")
     p.add_argument("--config", help="YAML with model: and train: sections (default: the paper's sizes "
-                                    "and recipe)")
+                                    "and recipe); with --algorithm reinforce, model: and reinforce:")
+    p.add_argument("--preferences", metavar="FILE", help="with --algorithm reinforce: the preferences to "
+                   "train on (default: the paper's seven training preferences)")
     p.add_argument("--generate", metavar="PREFERENCES", help="first generate fresh expert sessions for "
                    "these preferences into --data (as `ttp-drake generate`), then train")
     p.add_argument("--sessions-per-preference", type=int, default=20, help="with --generate")
@@ -36,9 +41,11 @@ def add_evaluate_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", metavar="OUT", help="write the report as one JSON object")
     p.add_argument("--baselines", action="store_true",
-                   help="also roll out the expert, random-feasible and GNN-IL policies")
+                   help="also roll out the expert, random-feasible, GNN-IL and GNN-RL policies")
     p.add_argument("--gnn-checkpoint", default=str(MODELS_DIR / "ttp" / "baselines" / "gnn_il"),
                    help="GNN-IL checkpoint for --baselines (skipped if absent)")
+    p.add_argument("--gnn-rl-checkpoint", default=str(MODELS_DIR / "ttp" / "baselines" / "gnn_rl"),
+                   help="GNN-RL checkpoint for --baselines (skipped if absent)")
     p.add_argument("--update-card", action="store_true",
                    help="record the results in the checkpoint's card.json and card.md")
     p.add_argument("--threads", type=int, default=1, help="torch threads")

@@ -7,6 +7,10 @@ category 64 + pose 128 + timestep 32 + marker 32, 2 layers, 2 heads, feed-forwar
 50 slots and 3 slot iterations. The defaults of `TrainConfig` are the paper's recipe: SGD,
 momentum 0.9, dampening 0.1, weight decay 1e-4, lr 0.01 decayed by 0.9995 every 10 updates,
 early stopping with patience 100 (validations).
+
+A reinforcement-learning config (`ttp-drake train --algorithm reinforce`, the GNN-RL
+baseline) holds `model:` and `reinforce:` instead (`RLConfig`); a checkpoint's config.yaml
+may hold either pair, and `load_model_config` reads the `model:` section of both.
 """
 
 from __future__ import annotations
@@ -102,6 +106,48 @@ class Config:
     train: TrainConfig = field(default_factory=TrainConfig)
 
 
+@dataclass
+class ReinforceConfig:
+    """REINFORCE in the task domain (`ttp_drake.learning.reinforce`). Defaults: the GNN's
+    optimiser (Adam) at the lr that trains it stably here (GNN-IL's), scenes of the
+    full-visibility training range (6-14 dishes)."""
+
+    optimizer: str = "adam"
+    lr: float = 0.001
+    momentum: float = 0.9  # sgd only
+    dampening: float = 0.0  # sgd only
+    weight_decay: float = 0.0
+    grad_clip: float = 1.0  # 0: no clipping
+    episodes_per_update: int = 32  # sampled episodes per policy-gradient step
+    # Episodes that share a scene and preference (different sampled actions); the baseline of
+    # an episode's step t is the mean return-to-go at t of the others of its group (the
+    # whole batch if 1).
+    group_size: int = 4
+    gamma: float = 0.9  # discount of the return; < 1 also prefers shorter episodes (fewer idle toggles)
+    entropy_coef: float = 0.05  # bonus on the mean entropy of the pick and place choices (0.01 collapsed)
+    # Shaping beyond the paper's reward: on finishing the episode (dishwasher closed), + this x
+    # the fraction of its dishes that earned the paper's +1.
+    done_bonus: float = 1.0
+    min_dishes: int = 6
+    max_dishes: int = 14
+    dynamic_fraction: float = 0.0  # share of episodes in the partial-visibility setting
+    max_updates: int = 2000
+    max_minutes: float = 0.0  # 0: no time limit
+    val_every: int = 25  # updates between greedy validations (and checkpoints)
+    val_episodes: int = 64  # fixed validation scenes (training preferences, other seed)
+    seed: int = 0
+    threads: int = 1
+
+
+@dataclass
+class RLConfig:
+    model: ModelConfig = field(default_factory=lambda: ModelConfig(kind="gnn"))
+    reinforce: ReinforceConfig = field(default_factory=ReinforceConfig)
+
+
+SECTIONS: dict[str, type] = {"model": ModelConfig, "train": TrainConfig, "reinforce": ReinforceConfig}
+
+
 def _check_fields(cls, data: Any, source: str, section: str):
     if data is None:
         return cls()
@@ -127,34 +173,77 @@ def _check_fields(cls, data: Any, source: str, section: str):
     return cls(**kwargs)
 
 
-def from_dict(data: Any, source: str = "<config>") -> Config:
+def _sections(data: Any, source: str, allowed: tuple[str, ...], hint: str = "") -> dict[str, Any]:
+    """Each allowed section of a config mapping, parsed (absent: defaults) and checked."""
     if data is None:
         data = {}
     if not isinstance(data, dict):
-        raise UserError(f"{source}: expected a mapping with keys model, train; got {data!r}")
+        raise UserError(f"{source}: expected a mapping with keys {', '.join(allowed)}; got {data!r}")
     for k in data:
-        if k not in ("model", "train"):
-            raise field_error(source, str(k), data[k], "unknown section (allowed: model, train)")
-    model = _check_fields(ModelConfig, data.get("model"), source, "model")
-    train = _check_fields(TrainConfig, data.get("train"), source, "train")
+        if k not in allowed:
+            raise field_error(source, str(k), data[k],
+                              f"unknown section (allowed: {', '.join(allowed)}){hint}")
+    out = {k: _check_fields(SECTIONS[k], data.get(k), source, k) for k in allowed}
+    model = out["model"]
     if model.d_model % model.num_heads:
         raise field_error(source, "model.num_heads", model.num_heads,
                           f"must divide the instance embedding size {model.d_model}")
+    return out
+
+
+def from_dict(data: Any, source: str = "<config>") -> Config:
+    s = _sections(data, source, ("model", "train"),
+                  "; a reinforce: section is for `ttp-drake train --algorithm reinforce`")
+    train = s["train"]
     for k in ("batch_pairs", "decisions_per_pair", "val_every", "lr_decay_every", "threads"):
         if getattr(train, k) < 1:
             raise field_error(source, f"train.{k}", getattr(train, k), "must be at least 1")
-    return Config(model, train)
+    return Config(s["model"], train)
+
+
+def rl_from_dict(data: Any, source: str = "<config>") -> RLConfig:
+    """A REINFORCE config; a missing `model:` section is the GNN baseline's default."""
+    data = {} if data is None else data
+    if isinstance(data, dict) and "model" not in data:
+        data = {**data, "model": {"kind": "gnn"}}
+    s = _sections(data, source, ("model", "reinforce"),
+                  "; a train: section is for imitation (`ttp-drake train --data DIR`)")
+    r = s["reinforce"]
+    if s["model"].kind != "gnn":
+        raise field_error(source, "model.kind", s["model"].kind, "reinforce trains the gnn baseline only")
+    for k in ("episodes_per_update", "min_dishes", "val_every", "val_episodes", "threads"):
+        if getattr(r, k) < 1:
+            raise field_error(source, f"reinforce.{k}", getattr(r, k), "must be at least 1")
+    if r.episodes_per_update < 2:
+        raise field_error(source, "reinforce.episodes_per_update", r.episodes_per_update,
+                          "must be at least 2 (the baseline is a mean over other episodes)")
+    if r.group_size < 1 or r.episodes_per_update % max(r.group_size, 1):
+        raise field_error(source, "reinforce.group_size", r.group_size,
+                          f"must be at least 1 and divide episodes_per_update ({r.episodes_per_update})")
+    if not r.min_dishes <= r.max_dishes <= 35:
+        raise field_error(source, "reinforce.max_dishes", r.max_dishes,
+                          f"must be between min_dishes ({r.min_dishes}) and 35")
+    if not 0.0 < r.gamma <= 1.0:
+        raise field_error(source, "reinforce.gamma", r.gamma, "must be in (0, 1]")
+    if r.dynamic_fraction > 1.0:
+        raise field_error(source, "reinforce.dynamic_fraction", r.dynamic_fraction, "must be in [0, 1]")
+    return RLConfig(s["model"], r)
 
 
 def load(path: str | Path) -> Config:
     return from_dict(read_yaml(path, "config"), str(path))
 
 
+def load_rl(path: str | Path) -> RLConfig:
+    return rl_from_dict(read_yaml(path, "config"), str(path))
+
+
 def load_model_config(path: str | Path) -> ModelConfig:
-    """A checkpoint's config.yaml: the `model:` section (a `train:` section is allowed)."""
-    return load(path).model
+    """A checkpoint's config.yaml: the `model:` section (a `train:` or `reinforce:` section is
+    allowed)."""
+    return _sections(read_yaml(path, "config"), str(path), tuple(SECTIONS))["model"]
 
 
-def to_yaml(cfg: Config) -> str:
-    return yaml.safe_dump({"model": dataclasses.asdict(cfg.model),
-                           "train": dataclasses.asdict(cfg.train)}, sort_keys=False)
+def to_yaml(cfg: Config | RLConfig) -> str:
+    return yaml.safe_dump({f.name: dataclasses.asdict(getattr(cfg, f.name)) for f in dataclasses.fields(cfg)},
+                          sort_keys=False)

@@ -56,8 +56,9 @@ PROMPT_DISHES = 14
 
 
 class LearnedPolicy:
-    """A trained TTP (or GNN-IL) model as a policy: greedy pointer choices, batched, under
-    `torch.inference_mode`; the prompt is encoded once and cached."""
+    """A trained TTP (or GNN) model as a policy: greedy pointer choices (`_choose`; the
+    REINFORCE trainer's subclass samples instead), batched, under `torch.inference_mode`; the
+    prompt is encoded once and cached."""
 
     def __init__(self, model: torch.nn.Module, cfg: ModelConfig, name: str = "ttp",
                  vocabulary: Sequence[str] = ()):
@@ -67,9 +68,15 @@ class LearnedPolicy:
 
     @classmethod
     def load(cls, ckpt: str | Path, name: str | None = None) -> LearnedPolicy:
+        """The policy of a checkpoint, named `ttp`, `gnn_il` or (a GNN trained by REINFORCE,
+        as its card says) `gnn_rl` unless `name` is given."""
         model, cfg, card = ck.load_model(ckpt)
         vocab = card.get("data", {}).get("preference_vocabulary", [])
-        return cls(model, cfg, name or ("ttp" if cfg.kind == "ttp" else "gnn_il"), vocab)
+        return cls(model, cfg, name or policy_name(cfg, card), vocab)
+
+    def _choose(self, probs: np.ndarray) -> int:
+        """The token a decision takes among its probabilities: the most probable."""
+        return int(probs.argmax())
 
     def _memory(self, prompts: Sequence[Prompt]):
         if len(self._cache) > 4096:  # before choosing what to encode: every prompt must be in it after
@@ -110,7 +117,7 @@ class LearnedPolicy:
         out: list[Decision | None] = [None] * len(histories)
         place_jobs = []
         for i, (h, t, pr) in enumerate(zip(histories, picks, pprobs)):
-            k = int(pr.argmax())
+            k = self._choose(pr)
             ref = t.refs[k]
             if isinstance(ref, str):
                 out[i] = Decision(Action("toggle", ref), t, k, pr)
@@ -123,9 +130,15 @@ class LearnedPolicy:
                 qprobs = lg.softmax(-1).numpy()
             for row, (i, k, qt, acts) in enumerate(place_jobs):
                 q = qprobs[row, : len(qt)]
-                c = int(q.argmax())
+                c = self._choose(q)
                 out[i] = Decision(acts[c], picks[i], k, pprobs[i], qt, c, q)
         return out  # type: ignore[return-value]
+
+
+def policy_name(cfg: ModelConfig, card: dict) -> str:
+    if cfg.kind == "ttp":
+        return "ttp"
+    return "gnn_rl" if card.get("training", {}).get("algorithm") == "reinforce" else "gnn_il"
 
 
 def pick_symbol(t: Tokens, index: int, state: State) -> str:
@@ -252,7 +265,10 @@ def setting_preferences(setting: str, n: int, card: dict, file: str | None) -> l
 
 def evaluate(checkpoint: str | Path, setting: str, preferences_file: str | None = None,
              num_preferences: int = 20, episodes: int = 5, seed: int = 0, baselines: bool = False,
-             gnn_checkpoint: str | Path | None = None, progress: bool = True) -> dict:
+             gnn_checkpoint: str | Path | None = None, progress: bool = True,
+             gnn_rl_checkpoint: str | Path | None = None) -> dict:
+    """The report of one setting. With `baselines`: the expert, random-feasible and, where
+    their checkpoints exist, GNN-IL and GNN-RL (named from their cards), on the same cases."""
     if episodes < 1:
         raise UserError(f"--episodes: {episodes}: must be at least 1")
     policy = LearnedPolicy.load(checkpoint)
@@ -263,8 +279,12 @@ def evaluate(checkpoint: str | Path, setting: str, preferences_file: str | None 
     policies = [policy]
     if baselines:
         policies += [ExpertPolicy(), RandomFeasiblePolicy(seed)]
-        if gnn_checkpoint and (Path(gnn_checkpoint) / ck.MODEL_FILE).is_file():
-            policies.append(LearnedPolicy.load(gnn_checkpoint, "gnn_il"))
+        for flag, path in (("--gnn-checkpoint", gnn_checkpoint), ("--gnn-rl-checkpoint", gnn_rl_checkpoint)):
+            if path and (Path(path) / ck.MODEL_FILE).is_file():
+                pol = LearnedPolicy.load(path)
+                if pol.name in {p.name for p in policies}:
+                    raise UserError(f"{flag}: {path}: a second {pol.name} policy (its card names it so)")
+                policies.append(pol)
     reports = {}
     for pol in tqdm(policies, desc=f"evaluating {setting}", disable=not progress, leave=False):
         reports[pol.name] = evaluate_policy(pol, cases, setting)
@@ -288,7 +308,8 @@ def evaluate(checkpoint: str | Path, setting: str, preferences_file: str | None 
 def run(args) -> int:
     torch.set_num_threads(args.threads)
     rep = evaluate(args.checkpoint, args.setting, args.preferences, args.num_preferences, args.episodes,
-                   args.seed, args.baselines, args.gnn_checkpoint, not args.no_progress)
+                   args.seed, args.baselines, args.gnn_checkpoint, not args.no_progress,
+                   args.gnn_rl_checkpoint)
     rep["command"] = "ttp-drake evaluate " + " ".join(shlex.quote(a) for a in sys.argv[2:]) \
         if len(sys.argv) > 1 and sys.argv[1] == "evaluate" else "ttp-drake evaluate"
     keys = list(M.METRIC_KEYS) + ["invalid_rate", "failure_rate"]

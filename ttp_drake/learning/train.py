@@ -14,9 +14,7 @@ same updates as an uninterrupted one.
 from __future__ import annotations
 
 import argparse
-import csv
 import dataclasses
-import io
 import math
 import os
 import shlex
@@ -29,7 +27,6 @@ import torch.distributed as dist
 from tqdm import tqdm
 
 from ttp_drake.errors import UserError
-from ttp_drake.io import write_bytes_atomic, write_text_atomic
 from ttp_drake.learning import checkpoint as ck
 from ttp_drake.learning import config as config_mod
 from ttp_drake.learning.config import Config
@@ -47,7 +44,7 @@ HISTORY_FIELDS = ("update", "epoch", "elapsed_s", "lr", "train_loss", "train_pic
                   "val_loss", "val_category_accuracy", "val_place_accuracy")
 
 
-def make_optimizer(params, t: config_mod.TrainConfig) -> torch.optim.Optimizer:
+def make_optimizer(params, t: config_mod.TrainConfig | config_mod.ReinforceConfig) -> torch.optim.Optimizer:
     if t.optimizer == "sgd":
         return torch.optim.SGD(params, lr=t.lr, momentum=t.momentum, dampening=t.dampening,
                                weight_decay=t.weight_decay)
@@ -101,6 +98,15 @@ def summary(r: dict[str, float]) -> dict[str, float]:
 
 
 STOP_FIELDS = ("max_updates", "max_minutes", "patience", "threads")
+
+
+def limit_reached(update: int, elapsed_s: float, max_updates: int, max_minutes: float) -> str:
+    """Why a run stops at its limits now, or "" while it may go on (max_minutes 0: no limit)."""
+    if update >= max_updates:
+        return f"max_updates {max_updates} reached"
+    if max_minutes and elapsed_s >= 60 * max_minutes:
+        return f"max_minutes {max_minutes} reached"
+    return ""
 
 
 class Trainer:
@@ -246,7 +252,8 @@ class Trainer:
                 "preference_vocabulary": sorted(self.vocab, key=self.vocab.get),
             },
             "training": {
-                "optimizer": t.optimizer, "recipe": dataclasses.asdict(t), "updates": self.update,
+                "algorithm": "imitation", "optimizer": t.optimizer, "recipe": dataclasses.asdict(t),
+                "updates": self.update,
                 "epochs": self.stream.epoch_of(self.update), "elapsed_s": self.elapsed,
                 "threads": t.threads, "world_size": self.world, "stop_reason": self.stop_reason,
                 "best_val": self.best_val,
@@ -269,18 +276,8 @@ class Trainer:
         ck.write_card(self.out, self.card())
 
     def _write_curves(self) -> None:
-        buf = io.StringIO()
-        w = csv.DictWriter(buf, fieldnames=HISTORY_FIELDS)
-        w.writeheader()
-        for r in self.history:
-            w.writerow({k: r.get(k, "") for k in HISTORY_FIELDS})
-        write_text_atomic(self.out / "history.csv", buf.getvalue())
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.5))
+        ck.write_history(self.out, self.history, HISTORY_FIELDS)
+        fig, (a1, a2) = ck.subplots(2)
         u = [r["update"] for r in self.history]
         a1.plot(u, [r["train_loss"] for r in self.history], label="train")
         a1.plot(u, [r["val_loss"] for r in self.history], label="validation")
@@ -289,11 +286,7 @@ class Trainer:
         a2.plot(u, [r["val_category_accuracy"] for r in self.history], label="val category")
         a2.plot(u, [r["val_place_accuracy"] for r in self.history], label="val place")
         a2.set_xlabel("update"), a2.set_ylabel("accuracy"), a2.set_ylim(0, 1.02), a2.legend()
-        fig.tight_layout()
-        png = io.BytesIO()
-        fig.savefig(png, format="png", dpi=90)
-        plt.close(fig)
-        write_bytes_atomic(self.out / "curves.png", png.getvalue())
+        ck.write_png(self.out / "curves.png", fig)
 
     # ------------------------------------------------------------------ loop
     def run(self) -> dict:
@@ -308,11 +301,8 @@ class Trainer:
         if self.bad >= t.patience:
             self.stop_reason = "early stopping (patience reached before resume)"
         while not self.stop_reason:
-            if self.update >= t.max_updates:
-                self.stop_reason = f"max_updates {t.max_updates} reached"
-                break
-            if t.max_minutes and self.elapsed >= 60 * t.max_minutes:
-                self.stop_reason = f"max_minutes {t.max_minutes} reached"
+            self.stop_reason = limit_reached(self.update, self.elapsed, t.max_updates, t.max_minutes)
+            if self.stop_reason:
                 break
             s = self.train_step()
             for k in acc:
@@ -367,6 +357,16 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args) -> int:
+    if args.algorithm == "reinforce":
+        from ttp_drake.learning import reinforce
+
+        return reinforce.run(args)
+    if not args.data:
+        raise UserError("--data: required for --algorithm imitation (a directory of sessions, "
+                        "`ttp-drake generate --out DIR`)")
+    if args.preferences:
+        raise UserError("--preferences: only for --algorithm reinforce (imitation trains on the "
+                        "preferences of --data; --generate PREFERENCES makes that data)")
     cfg = load_config(args.config)
     if getattr(args, "generate", None) and int(os.environ.get("WORLD_SIZE", "1")) > 1:
         raise UserError("--generate: run the generator before torchrun, not inside it")
