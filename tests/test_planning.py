@@ -78,10 +78,13 @@ def test_open_rack_gets_the_preferred_category_from_what_the_cameras_saw():
 @pytest.mark.slow
 def test_demo_command_with_the_expert(tmp_path):
     r = subprocess.run([sys.executable, "-m", "ttp_drake.cli", "demo", "--policy", "expert",
-                        "--out", str(tmp_path)], capture_output=True, text=True)
+                        "--max-steps", "2", "--out", str(tmp_path)], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    assert "perceived 6 of 6 dishes" in r.stdout and "not built yet" in r.stdout
+    assert "perceived 6 of 6 dishes" in r.stdout and "carrying the plan out with the arm" in r.stdout
     report = json.loads((tmp_path / "report.json").read_text())
+    steps = report["execution"]["steps"]
+    assert [s["primitive"].split(" (")[0] for s in steps] == ["open door", "pull out the top rack"]
+    assert all(s["ok"] for s in steps) and report["execution"]["failure"] == "out of steps (2)"
     assert report["first_decision"] == "toggle door" and report["failure"] is None
     assert report["packing_efficiency"] == 1.0
     assert all(row["category"] == row["true_category"] for row in report["perceived"])

@@ -14,6 +14,7 @@ BENCHMARKS: dict[str, str] = {
     "policy": "ttp_drake.bench.policy",
     "perception": "ttp_drake.bench.perception",
     "station": "ttp_drake.bench.station",
+    "episode": "ttp_drake.bench.episode",
 }
 
 

@@ -12,8 +12,11 @@ The default prompt was made with
         --sessions-per-preference 1 --seed 12 --workers 1
 (seed 12: the first whose scene holds all seven categories).
 
-Not built yet, and said so in the output: executing the plan with the arm (grasp selection,
-pick-and-place, door and rack primitives) in the physics simulation.
+Then the arm carries the plan out in the physics simulation, one decision at a time on
+what the cameras see after the last one (`ttp_drake.closed_loop`): grasps chosen on the
+perceived dishes, pick-and-place, sink drops, door and rack primitives. Where each dish ended
+is reported from the plant; an action the arm cannot do ends the run with the reason (closing
+the flat door is out of reach in this layout). `--no-execute` stops at the plan.
 """
 
 from __future__ import annotations
@@ -39,6 +42,10 @@ def register(sub) -> None:
     p.add_argument("--policy", choices=("ttp", "expert"), default="ttp",
                    help="expert: the scripted upper bound (needs a prompt with a preference)")
     p.add_argument("--out", default="out/demo", metavar="DIR", help="where the report goes")
+    p.add_argument("--no-execute", action="store_true",
+                   help="stop at the plan: do not carry it out with the arm in the physics simulation")
+    p.add_argument("--max-steps", type=int, default=40, metavar="N",
+                   help="decisions the arm carries out at most")
     p.set_defaults(run=run)
 
 
@@ -46,40 +53,27 @@ def run(args) -> int:
     import numpy as np
     from pydrake.systems.analysis import Simulator
 
-    from ttp_drake.errors import UserError
+    from ttp_drake.closed_loop import MakeClosedLoopDiagram, print_step, run_episode
     from ttp_drake.io import write_json_atomic
     from ttp_drake.perception.demo import load_prompt
     from ttp_drake.perception.observation import state_from_observation
-    from ttp_drake.planning import MakePlanningDiagram
     from ttp_drake.scenario import load_scenario
     from ttp_drake.station import dish_poses, station_dishes
     from ttp_drake.task import metrics as M
-    from ttp_drake.task.policy import ExpertPolicy
     from ttp_drake.task.rollout import rollout_batch
     from ttp_drake.task.session import record_expert
 
     prompt = load_prompt(args.prompt)
-    if args.policy == "expert":
-        if prompt.preference is None:
-            raise UserError(f"{args.prompt}: --policy expert needs a prompt that records its preference")
-        policy = ExpertPolicy()
-    else:
-        from ttp_drake.learning.evaluate import LearnedPolicy
-
-        if not (Path(args.checkpoint) / "config.yaml").exists():
-            raise UserError(f"{args.checkpoint}: no checkpoint there (config.yaml missing); "
-                            "train one with `ttp-drake train` or pass --policy expert")
-        policy = LearnedPolicy.load(args.checkpoint)
+    policy = make_policy(args.policy, args.checkpoint, prompt, args.prompt)
     scenario = load_scenario(args.scenario, args.scenario_name)
 
-    print(f"building the diagram: station ({len(scenario.cameras)} cameras) -> perception -> {policy.name}")
-    parts = MakePlanningDiagram(scenario, policy, prompt)
+    print(f"building the diagram: station ({len(scenario.cameras)} cameras) -> perception -> {policy.name}"
+          " -> grasps -> arm")
+    parts = MakeClosedLoopDiagram(scenario, policy, prompt)
     diagram = parts.diagram
     sim = Simulator(diagram)
     ctx = sim.get_mutable_context()
     diagram.GetInputPort("timestep").FixValue(ctx, [0])
-    diagram.GetInputPort("panda.position").FixValue(ctx, scenario.panda.q0)
-    diagram.GetInputPort("hand.position").FixValue(ctx, [scenario.panda.hand_width0_m])
     sim.AdvanceTo(SETTLE_S)
 
     perceived = diagram.GetOutputPort("observation").Eval(ctx)
@@ -122,15 +116,46 @@ def run(args) -> int:
         metrics = M.episode_metrics(prompt.preference, et, result.trace)
         print("against the expert on the same scene: "
               + ", ".join(f"{k} {v:.3f}" for k, v in metrics.items()))
-    print("\nnot built yet: executing the plan with the arm in the physics simulation "
-          "(grasp selection, pick-and-place, door and rack primitives)")
     report = {"policy": policy.name, "prompt": str(args.prompt), "perceived": rows,
               "left_out": [why for _, why in perceived.left_out],
               "first_decision": str(decision.action),
               "plan": [str(a) for a in result.actions], "failure": result.trace.failure, **metrics}
+    if not args.no_execute:
+        print(f"\ncarrying the plan out with the arm, one decision at a time on what the cameras see "
+              f"(at most {args.max_steps}):")
+        names = {d.name: d.category for d in station_dishes(parts.station)}
+        ep = run_episode(parts, sim, args.max_steps, settle_s=0.0, on_step=print_step)
+        print(f"the arm carried out {sum(s.ok for s in ep.steps)} actions in {ep.sim_time_s:.0f} s of "
+              f"simulated time; {'complete' if ep.complete else 'stopped: ' + str(ep.failure)}")
+        for where in ("top", "bottom", "sink", "counter", "floor", "elsewhere"):
+            c = sorted(names[n] for n, w in ep.where.items() if w == where)
+            if c:
+                print(f"  {where + ':':12s} {', '.join(c)}")
+        report["execution"] = {**ep.summary(), "where": {n: w for n, w in ep.where.items()},
+                               "steps": [vars(st) for st in ep.steps]}
+    else:
+        print("\nnot carried out with the arm (--no-execute)")
     path = write_json_atomic(Path(args.out) / "report.json", report)
     print(f"report: {path}")
     return 0 if result.trace.failure is None else 1
+
+
+def make_policy(kind: str, checkpoint: str, prompt, prompt_file: str):
+    """The shipped TTP (or any checkpoint), or the scripted expert for a prompt that records
+    its preference."""
+    from ttp_drake.errors import UserError
+    from ttp_drake.task.policy import ExpertPolicy
+
+    if kind == "expert":
+        if prompt.preference is None:
+            raise UserError(f"{prompt_file}: --policy expert needs a prompt that records its preference")
+        return ExpertPolicy()
+    from ttp_drake.learning.evaluate import LearnedPolicy
+
+    if not (Path(checkpoint) / "config.yaml").exists():
+        raise UserError(f"{checkpoint}: no checkpoint there (config.yaml missing); "
+                        "train one with `ttp-drake train` or pass --policy expert")
+    return LearnedPolicy.load(checkpoint)
 
 
 def _describe(ref, perceived) -> str:

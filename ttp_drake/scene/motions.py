@@ -24,6 +24,11 @@ R_WG_DOWN_Y = RotationMatrix(np.array([[-1.0, 0, 0], [0, 1.0, 0], [0, 0, -1.0]])
 R_WG_DOWN_X = R_WG_DOWN_Y @ RotationMatrix.MakeZRotation(np.pi / 2)
 
 
+_H = np.asarray(panda.HOME_Q)
+RESTARTS = (_H, _H + [0, 0.4, 0, 0.8, 0, -0.4, 0], _H + [0, -0.3, 0, -0.5, 0, 0.8, 0],
+            _H + [0, 0.6, 0, 1.4, 0, 0.4, 0])
+
+
 class IkFailed(RuntimeError):
     pass
 
@@ -70,9 +75,9 @@ def solve_ik(model: ArmModel, X_WG: RigidTransform, q_seed, pos_tol_m: float = 1
     for i in fingers:
         prog.AddBoundingBoxConstraint(0.04, 0.04, q_var[i])
         seed[i] = 0.04
-    # The solver is local: if the seed fails, try again from the home pose (still preferring
-    # joints near the seed through the cost).
-    for start in (seed[arm_idx], np.asarray(panda.HOME_Q)):
+    # The solver is local: if the seed fails, try again from the home pose and from a few
+    # postures around it (still preferring joints near the seed through the cost).
+    for start in (seed[arm_idx], *RESTARTS):
         guess = seed.copy()
         guess[arm_idx] = start
         prog.SetInitialGuess(q_var, guess)

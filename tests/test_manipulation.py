@@ -1,0 +1,154 @@
+"""Grasp candidates, placement poses, clearance checks and primitives, without a diagram."""
+
+import math
+
+import numpy as np
+import pytest
+from pydrake.math import RigidTransform, RotationMatrix
+
+from ttp_drake.closed_loop import rack_target_W, where_is
+from ttp_drake.manipulation import clearance as C
+from ttp_drake.manipulation import grasps as G
+from ttp_drake.manipulation import primitives as P
+from ttp_drake.scene import motions
+from ttp_drake.scene.dishes import WALL_M
+from ttp_drake.task import layout
+from ttp_drake.task.categories import category
+
+
+def _pose(xyz, yaw=0.0):
+    return np.array([*xyz, *layout.yaw_quaternion(yaw)])
+
+
+def test_pinches_of_a_glass_are_top_down_across_its_wall():
+    hx, hy, hz = category("glass").half_extents_m
+    pose = _pose([0.3, 0.5, layout.COUNTER_TOP_Z_M + hz])
+    poses = G.pinch_poses("glass", pose)
+    assert len(poses) == 8
+    for X in poses:
+        p, R = X.translation(), X.rotation().matrix()
+        radial = p[:2] - pose[:2]
+        assert np.linalg.norm(radial) == pytest.approx(min(hx, hy) - WALL_M / 2)
+        assert p[2] == pytest.approx(pose[2] + hz - 0.03)
+        assert R[:, 2] == pytest.approx([0, 0, -1], abs=1e-9), "pointing down"
+        assert abs(R[:2, 1] @ radial / np.linalg.norm(radial)) == pytest.approx(1.0), "closing radially"
+
+
+def test_pinches_of_a_cup_keep_clear_of_its_handle():
+    hx, hy, hz = category("cup").half_extents_m
+    yaw = math.pi / 2  # handle towards +y
+    pose = _pose([0.3, 0.5, layout.COUNTER_TOP_Z_M + hz], yaw)
+    axis = pose[:2] + (-hx + hy) * np.array([0.0, 1.0])
+    for X in G.pinch_poses("cup", pose):
+        d = X.translation()[:2] - axis
+        angle_from_handle = math.acos(d @ [0, 1] / np.linalg.norm(d))
+        assert angle_from_handle > math.pi / 3
+
+
+def test_fingers_clear_rejects_a_pinch_whose_finger_lands_in_a_neighbour():
+    X = RigidTransform(G.hand_down(np.array([0.0, 1.0, 0.0])), [0.3, 0.5, 0.5])
+    neighbour = (np.array([0.3, 0.5 + G.FINGER_REACH_M, 0.48]), np.array([0.05, 0.05, 0.05]))
+    far = (np.array([0.8, 0.5, 0.48]), np.array([0.05, 0.05, 0.05]))
+    assert not G.fingers_clear(X, [neighbour])
+    assert G.fingers_clear(X, [far])
+
+
+def test_a_cup_is_set_down_with_its_handle_along_the_rack_x():
+    pose = _pose([0.3, 0.5, 0.5], math.radians(100))
+    X = G.pinch_poses("cup", pose)[0]
+    target = layout.dish_in_rack_pose_W(layout.candidates("top", "cup")[0], True)
+    X_WO = P.place_X_WO("cup", pose, X, target)
+    assert X_WO.translation() == pytest.approx(target[:3])
+    yaw = RotationMatrix(X_WO.rotation()).ToRollPitchYaw().yaw_angle()
+    assert min(abs(math.remainder(yaw, math.pi)), 0.0) == pytest.approx(0.0, abs=1e-9)
+    assert abs(math.remainder(yaw - math.pi, 2 * math.pi)) < 1e-9  # 100 deg is nearer 180 than 0
+
+
+@pytest.mark.parametrize("cat", ["small_plate", "big_plate", "tray"])
+def test_an_on_edge_dish_turns_so_the_pinch_ends_on_top(cat):
+    hz = category(cat).half_extents_m[2]
+    pose = _pose([0.3, 0.5, layout.COUNTER_TOP_Z_M + hz])
+    cand = layout.candidates("top", cat)[0]
+    target = layout.dish_in_rack_pose_W(cand, True)
+    poses = G.pinch_poses(cat, pose)
+    if cat == "tray":  # only its short walls: standing, its long side is up
+        with pytest.raises(P.CannotExecute, match="short wall"):
+            P.place_X_WO(cat, pose, poses[0], target)
+        poses = poses[2:]
+    for X in poses:
+        X_OG = P._X_WO(pose).inverse() @ X
+        X_WO = P.place_X_WO(cat, pose, X, target)
+        X_WG = X_WO @ X_OG
+        # the dish's face normal (body z) is horizontal along y, as the candidate stands
+        assert abs(X_WO.rotation().matrix()[1, 2]) == pytest.approx(1.0, abs=1e-9)
+        # the pinch is on top of the standing dish, the hand pointing along +y
+        assert X_WG.translation()[2] > target[2] + cand.half_extents_m[2] - 0.03
+        assert X_WG.rotation().matrix()[:, 2] == pytest.approx([0, 1, 0], abs=1e-9)
+
+
+def test_the_hand_under_the_tubs_top_edge_is_not_clear():
+    d = layout.DISHWASHER
+    down = motions.R_WG_DOWN_Y
+    under_edge = RigidTransform(down, [d.front_x_m + 0.02, 0.0, d.height_m - 0.01])
+    in_front = RigidTransform(down, [d.front_x_m - 0.15, 0.0, d.height_m - 0.01])
+    assert not C.holding_clear(under_edge, None, None, 0.08)
+    assert C.holding_clear(in_front, None, None, 0.08)
+    # holding a big bowl whose far side reaches under the edge
+    X_GO = RigidTransform([0.0, 0.09, 0.05])
+    assert not C.holding_clear(RigidTransform(down, [d.front_x_m - 0.07, 0.0, d.height_m + 0.01]),
+                               X_GO, "big_bowl", 0.0)
+
+
+def test_selected_grasps_put_the_hand_on_the_pinch():
+    m = motions.arm_model()
+    hz = category("big_bowl").half_extents_m[2]
+    pose = _pose([0.05, 0.64, layout.COUNTER_TOP_Z_M + hz])
+    q0 = np.array(motions.panda.HOME_Q)
+    found = G.select_grasps(m, "big_bowl", pose, q0)
+    assert 1 <= len(found) <= 5
+    dist = [float(np.linalg.norm(g.q_pre - q0)) for g in found]
+    assert dist == sorted(dist), "nearest the arm's joints first"
+    for g in found:
+        assert motions.tcp_pose(m, g.q).translation() == pytest.approx(g.X_WG.translation(), abs=2e-3)
+        assert motions.tcp_pose(m, g.q_pre).translation() == pytest.approx(g.X_WPre.translation(), abs=2e-3)
+
+
+def test_pick_and_place_plan_ends_open_above_the_target():
+    m = motions.arm_model()
+    hz = category("cup").half_extents_m[2]
+    pose = _pose([0.17, 0.40, layout.COUNTER_TOP_Z_M + hz])
+    q0 = np.array(motions.panda.HOME_Q)
+    cand = layout.candidates("top", "cup")[3]
+    target = rack_target_W("top", cand, layout.rack("top").travel_m)
+    g = G.select_grasps(m, "cup", pose, q0)[0]
+    plan = P.pick_and_place(m, q0, 2.0, g, "cup", pose, target)
+    times = [w.t_s for w in plan]
+    assert times[0] == 2.0 and times == sorted(times)
+    closed = [w for w in plan if w.width_m == 0.0]
+    assert motions.tcp_pose(m, closed[0].q).translation() == pytest.approx(g.X_WG.translation(), abs=3e-3)
+    X_release = motions.tcp_pose(m, closed[-1].q)
+    X_OG = P._X_WO(pose).inverse() @ g.X_WG
+    held = X_release @ X_OG.inverse()
+    assert held.translation() == pytest.approx(target[:3] + [0, 0, P.PLACE_DROP_M], abs=3e-3)
+    assert plan[-1].width_m == P.OPEN_M
+
+
+def test_rack_targets_follow_the_measured_slide():
+    cand = layout.candidates("bottom", "big_bowl")[0]
+    full = layout.dish_in_rack_pose_W(cand, True)
+    short = rack_target_W("bottom", cand, layout.rack("bottom").travel_m - 0.04)
+    assert short[0] - full[0] == pytest.approx(0.04)
+    assert short[1:3] == pytest.approx(full[1:3])
+
+
+def test_where_a_dish_is():
+    c = layout.dish_in_rack_pose_W(layout.candidates("top", "glass")[0], True)
+    assert where_is(c[:3]) == "top"
+    assert where_is(np.array([0.3, 0.5, layout.COUNTER_TOP_Z_M + 0.05])) == "counter"
+    assert where_is(np.array([*layout.SINK.center, layout.COUNTER_TOP_Z_M - 0.15])) == "sink"
+    assert where_is(np.array([0.3, 1.6, 0.02])) == "floor"
+
+
+def test_closing_the_flat_door_is_reported_out_of_reach():
+    with pytest.raises(P.CannotExecute, match="out of the arm's reach"):
+        P.close_door(motions.arm_model(), motions.panda.HOME_Q, 0.0)

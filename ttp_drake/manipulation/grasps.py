@@ -1,0 +1,125 @@
+"""Grasp candidates for a perceived dish, and the choice among them.
+
+A dish is taken with a top-down pinch across its wall (cup, glass, bowls: one finger inside,
+one outside) or its rim (plates), or across a tray's wall. Candidates come from the dish's
+category and its perceived pose only (what perception gives the planner), around the dish
+every 45 degrees; the choice keeps those the arm reaches (grasp and pre-grasp by IK) whose
+fingers stay clear of the neighbouring dishes, ranks them by how far the arm must turn from
+where it is, and returns the best few.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
+
+from ttp_drake.scene import motions
+from ttp_drake.scene.dishes import WALL_M
+from ttp_drake.task.categories import category
+
+PRE_GRASP_M = 0.12  # straight above the grasp, where the descent starts
+FINGER_REACH_M = 0.03  # how far past the TCP, along the closing axis, a finger pad extends
+ANGLES = tuple(k * math.pi / 4 for k in range(8))
+
+
+@dataclass(frozen=True)
+class Grasp:
+    X_WG: RigidTransform  # the hand's TCP at the pinch
+    q: np.ndarray  # arm joints at the pinch
+    q_pre: np.ndarray  # arm joints PRE_GRASP_M above it
+    width_m: float  # how wide the hand opens for the approach
+
+    @property
+    def X_WPre(self) -> RigidTransform:
+        return RigidTransform(self.X_WG.rotation(), self.X_WG.translation() + [0, 0, PRE_GRASP_M])
+
+
+def yaw_of(pose_W: Sequence[float]) -> float:
+    w, x, y, z = pose_W[3:7]
+    return float(RollPitchYaw(RotationMatrix(_quat(w, x, y, z))).yaw_angle())
+
+
+def _quat(w, x, y, z):
+    from pydrake.common.eigen_geometry import Quaternion
+
+    q = np.array([w, x, y, z], float)
+    return Quaternion(q / np.linalg.norm(q))
+
+
+def hand_down(closing_dir_W: np.ndarray) -> RotationMatrix:
+    """Hand pointing down, fingers closing along the horizontal `closing_dir_W`."""
+    a = math.atan2(closing_dir_W[1], closing_dir_W[0]) - math.pi / 2
+    a = math.remainder(a, math.pi)  # the fingers are symmetric: keep the wrist near its middle
+    return RotationMatrix.MakeZRotation(a) @ motions.R_WG_DOWN_Y
+
+
+def pinch_poses(category_name: str, pose_W: Sequence[float]) -> list[RigidTransform]:
+    """TCP poses of the top-down pinches on a dish standing upright (or lying flat, for a plate)
+    at `pose_W` (xyz + wxyz, the centre of the category's box)."""
+    hx, hy, hz = category(category_name).half_extents_m
+    c = np.asarray(pose_W[:3], float)
+    yaw = yaw_of(pose_W)
+    R_yaw = RotationMatrix.MakeZRotation(yaw)
+    if category_name == "tray":
+        # the middle of each wall, fingers across it
+        out = []
+        for ux, uy, half in ((1, 0, hx), (-1, 0, hx), (0, 1, hy), (0, -1, hy)):
+            n = R_yaw @ np.array([ux, uy, 0.0])
+            p = c + (half - WALL_M / 2) * n
+            out.append(RigidTransform(hand_down(n), [p[0], p[1], c[2] + hz - 0.02]))
+        return out
+    if category_name == "cup":
+        axis = c + R_yaw @ np.array([-hx + hy, 0.0, 0.0])  # the round body's axis (handle on +x)
+        r, z = hy - WALL_M / 2, c[2] + hz - 0.03
+        angles = [a for a in ANGLES if abs(math.remainder(a, 2 * math.pi)) > math.pi / 3]  # not the handle
+    elif category_name == "glass":
+        axis, r, z = c, min(hx, hy) - WALL_M / 2, c[2] + hz - 0.03
+        angles = list(ANGLES)
+    elif category_name in ("small_bowl", "big_bowl"):
+        axis, r, z = c, min(hx, hy) - WALL_M / 2, c[2] + hz - 0.02
+        angles = list(ANGLES)
+    else:  # plates: the rim, fingertips above the plate's base
+        axis, r, z = c, min(hx, hy) - WALL_M / 2 - 0.002, c[2] - hz + 0.016
+        angles = list(ANGLES)
+    out = []
+    for a in angles:
+        n = R_yaw @ np.array([math.cos(a), math.sin(a), 0.0])
+        p = axis + r * n
+        out.append(RigidTransform(hand_down(n), [p[0], p[1], z]))
+    return out
+
+
+def fingers_clear(X_WG: RigidTransform, obstacles: Sequence[tuple[np.ndarray, np.ndarray]],
+                  margin_m: float = 0.01) -> bool:
+    """Whether both finger pads, FINGER_REACH_M each side of the TCP along the closing axis,
+    stay `margin_m` outside every obstacle box (centre, half-extents; axis-aligned)."""
+    y = X_WG.rotation().matrix()[:, 1]
+    for s in (-1.0, 1.0):
+        tip = X_WG.translation() + s * FINGER_REACH_M * y
+        for c, h in obstacles:
+            if np.all(np.abs(tip[:2] - c[:2]) < h[:2] + margin_m) and tip[2] < c[2] + h[2] + margin_m:
+                return False
+    return True
+
+
+def select_grasps(model: motions.ArmModel, category_name: str, pose_W: Sequence[float], q_seed,
+                  obstacles: Sequence[tuple[np.ndarray, np.ndarray]] = (), top_k: int = 5
+                  ) -> list[Grasp]:
+    """The reachable, collision-free pinches of a dish, nearest the arm's joints first."""
+    found = []
+    for X in pinch_poses(category_name, pose_W):
+        if not fingers_clear(X, obstacles):
+            continue
+        X_pre = RigidTransform(X.rotation(), X.translation() + [0, 0, PRE_GRASP_M])
+        try:
+            q_pre = motions.solve_ik(model, X_pre, q_seed)
+            q = motions.solve_ik(model, X, q_pre)
+        except motions.IkFailed:
+            continue
+        found.append(Grasp(X, q, q_pre, 0.08))
+    found.sort(key=lambda g: float(np.linalg.norm(g.q_pre - np.asarray(q_seed))))
+    return found[:top_k]

@@ -1,0 +1,292 @@
+"""The arm's primitives as joint-space plans: pick and place, drop in the sink, pull or push a
+rack by its handle, open the door by its handle.
+
+Each primitive is a plain function from where the arm is (`q_start`, at `t0_s`) and what
+perception and the dishwasher's joints say to a list of `motions.Waypoint`s (the joints and
+hand width to reach at each time) that `PickPlaceController` plays. Cartesian segments that
+must stay straight (descents, lifts, pulls) are dense IK paths; free moves are rest-to-rest
+smoothsteps between IK solutions. A primitive the arm cannot do raises `CannotExecute`
+saying why, so the caller reports it instead of pretending.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from pydrake.math import RigidTransform, RotationMatrix
+
+from ttp_drake.manipulation.clearance import holding_clear
+from ttp_drake.manipulation.grasps import Grasp, yaw_of
+from ttp_drake.scene import motions, panda
+from ttp_drake.scene.dishwasher import HANDLE_BAR_M, HANDLE_GAP_M, RACK_HANDLE_GAP_M, RACK_WIRE_M
+from ttp_drake.task import layout
+
+W = motions.Waypoint
+OPEN_M = 0.08
+BAR_OPEN_M = 0.03  # the hand's opening around a 12 mm handle bar
+CARRY_CLEARANCE_M = 0.12  # a carried dish's bottom passes this far above the rack walls
+PLACE_DROP_M = 0.01  # a placed dish is let go this far above its resting height
+# A rack is pulled out all but 5 mm of its travel: the back of the top rack is under the tub's
+# top edge until the rack is fully out.
+RACK_PULL_M = layout.rack("top").travel_m - 0.005
+# Hand pointing forward (+x) with the fingers closing vertically: across a horizontal bar.
+R_WG_FORWARD_BAR = RotationMatrix(np.array([[0, 0, 1.0], [1.0, 0, 0], [0, 1.0, 0]]))
+
+
+class CannotExecute(RuntimeError):
+    """The arm cannot carry out this action (unreachable, or a motion not built)."""
+
+
+def _ik(model, X: RigidTransform, q_seed, what: str) -> np.ndarray:
+    try:
+        return motions.solve_ik(model, X, q_seed)
+    except motions.IkFailed as e:
+        raise CannotExecute(f"{what}: {e}") from None
+
+
+def _line(model, X0, X1, q_seed, t0, t1, width, what: str) -> list[motions.Waypoint]:
+    try:
+        return motions.straight_line(model, X0, X1, q_seed, t0, t1, width)[1:]
+    except motions.IkFailed as e:
+        raise CannotExecute(f"{what}: {e}") from None
+
+
+def _move_s(q_a, q_b, speed_rad_s: float = 1.0, min_s: float = 0.6) -> float:
+    return max(min_s, float(np.max(np.abs(np.asarray(q_b) - np.asarray(q_a)))) / speed_rad_s)
+
+
+def _X_WO(pose_W) -> RigidTransform:
+    """A perceived dish's frame: its position and yaw (the perceived tilt of a resting dish is
+    noise)."""
+    return RigidTransform(RotationMatrix.MakeZRotation(yaw_of(pose_W)), np.asarray(pose_W[:3], float))
+
+
+def place_X_WO(category_name: str, pose_W, X_WG: RigidTransform, target_W, side: float = 1.0
+               ) -> RigidTransform:
+    """Where the dish held by the pinch `X_WG` is set down at the candidate pose `target_W`.
+
+    Upright: a round dish keeps its yaw; a cup turns to the nearer of the two yaws whose
+    footprint the candidate assumes (handle along the rack's x). On edge (plates, trays): the
+    dish and the hand turn together, first about the vertical so the pinch faces -y, then
+    -90 degrees about x, so the pinched rim (or wall) ends at the top and the dish's face
+    normal along y, as the candidate stands (a tray must be pinched on a short wall for its
+    long side to stand up). `side` +1 turns the pinch to +y: the hand ends on the dish's -y
+    side, pointing +y, which the arm reaches over the racks' tine zones (on their +y side)."""
+    X_WO = _X_WO(pose_W)
+    p_t = np.asarray(target_W[:3], float)
+    if category_name not in layout.STAND_ON_EDGE:
+        yaw = yaw_of(pose_W)
+        if category_name == "cup":
+            yaw = min((0.0, math.pi), key=lambda a: abs(math.remainder(yaw - a, 2 * math.pi)))
+        return RigidTransform(RotationMatrix.MakeZRotation(yaw), p_t)
+    n = X_WG.translation()[:2] - X_WO.translation()[:2]
+    if category_name == "tray":
+        n_O = X_WO.rotation().inverse() @ np.array([n[0], n[1], 0.0])
+        if abs(n_O[1]) < abs(n_O[0]):
+            raise CannotExecute("a tray stands on edge with its long side up: pinch a short wall")
+    beta = side * math.pi / 2 - math.atan2(n[1], n[0])
+    M = RotationMatrix.MakeXRotation(side * math.pi / 2) @ RotationMatrix.MakeZRotation(beta)
+    return RigidTransform(M @ X_WO.rotation(), p_t)
+
+
+def _pick(model, q_start, t0_s: float, grasp: Grasp, X_lift: RigidTransform) -> list[motions.Waypoint]:
+    """To the pre-grasp, straight down, pinch, straight up to X_lift."""
+    t = t0_s + _move_s(q_start, grasp.q_pre)
+    plan = [W(t0_s, np.asarray(q_start, float), OPEN_M), W(t, grasp.q_pre, OPEN_M)]
+    plan += _line(model, grasp.X_WPre, grasp.X_WG, grasp.q_pre, t, t + 1.0, OPEN_M, "grasp descent")
+    t += 1.0
+    plan += [W(t + 0.6, plan[-1].q, 0.0), W(t + 1.0, plan[-1].q, 0.0)]  # pinch, settle
+    t += 1.0
+    return plan + _line(model, grasp.X_WG, X_lift, plan[-1].q, t, t + 1.2, 0.0, "lift")
+
+
+def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str, pose_W,
+                   target_W, release_above_m: float = PLACE_DROP_M, side: float = 1.0
+                   ) -> list[motions.Waypoint]:
+    """Approach over the grasp, descend, pinch, lift straight up, carry (turning the dish as
+    `place_X_WO` says) over the target, descend to `release_above_m` above it, open, back off
+    along the hand's axis."""
+    X_OG = _X_WO(pose_W).inverse() @ grasp.X_WG
+    X_WO_t = place_X_WO(category_name, pose_W, grasp.X_WG, target_W, side)
+    X_place = RigidTransform(X_WO_t.rotation(), X_WO_t.translation() + [0, 0, release_above_m]) @ X_OG
+    above_m = CARRY_CLEARANCE_M + 0.1
+    lift_z = max(grasp.X_WG.translation()[2], X_place.translation()[2]) + above_m
+    X_lift = RigidTransform(grasp.X_WG.rotation(), [*grasp.X_WG.translation()[:2], lift_z])
+    approach = place_approach(X_place, X_OG.inverse(), category_name, above_m)
+    X_above = approach[0]
+    plan = _pick(model, q_start, t0_s, grasp, X_lift)
+    t = plan[-1].t_s
+    q_above = _ik(model, X_above, plan[-1].q, "over the target")
+    t += _move_s(plan[-1].q, q_above, 0.8, 1.5)
+    plan.append(W(t, q_above, 0.0))
+    for X_a, X_b in zip(approach, approach[1:]):
+        plan += _line(model, X_a, X_b, plan[-1].q, t, t + 1.2, 0.0, "placing")
+        t += 1.2
+    plan += [W(t + 0.5, plan[-1].q, OPEN_M), W(t + 0.7, plan[-1].q, OPEN_M)]  # let go
+    t += 0.7
+    back = -X_place.rotation().matrix()[:, 2]  # out along the hand's axis
+    X_off = RigidTransform(X_place.rotation(), X_place.translation() + 0.10 * back)
+    plan += _line(model, X_place, X_off, plan[-1].q, t, t + 0.8, OPEN_M, "backing off")
+    t += 0.8
+    X_up = RigidTransform(X_place.rotation(), X_off.translation() + [0, 0, 0.10])
+    plan += _line(model, X_off, X_up, plan[-1].q, t, t + 0.6, OPEN_M, "up")
+    return plan
+
+
+SLIDE_IN_M = (0.0, 0.06, 0.10)  # straight down, or down in front of the target and in along +x
+
+
+def place_approach(X_place: RigidTransform, X_GO: RigidTransform, category_name: str, above_m: float
+                   ) -> list[RigidTransform]:
+    """Hand poses from above the target down to it that keep the hand and the dish clear of the
+    tub: straight down if that is clear, else down in front of the target (towards the robot)
+    and in along +x, under the tub's top edge (a pulled-out rack's back row lies close to it).
+    The hand must also open there without touching the tub."""
+    p = X_place.translation()
+    R = X_place.rotation()
+    if not holding_clear(X_place, None, None, OPEN_M):
+        raise CannotExecute(f"the hand would hit the dishwasher's tub opening around the {category_name}")
+    for d in SLIDE_IN_M:
+        path = [RigidTransform(R, p + [-d, 0, above_m]), RigidTransform(R, p + [-d, 0, 0]), X_place]
+        if d == 0.0:
+            path = [path[0], X_place]
+        clear = all(holding_clear(RigidTransform(R, (1 - u) * a.translation() + u * b.translation()),
+                                  X_GO, category_name, 0.0)
+                    for a, b in zip(path, path[1:]) for u in np.linspace(0.0, 1.0, 9))
+        if clear:
+            return path
+    raise CannotExecute(f"lowering the {category_name} there, the hand or the dish would hit the "
+                        "dishwasher's tub")
+
+
+def pick_and_drop_in_sink(model, q_start, t0_s: float, grasp: Grasp, category_name: str, pose_W
+                          ) -> list[motions.Waypoint]:
+    """Pick the dish and let it go above the sink."""
+    X_WO = _X_WO(pose_W)
+    X_OG = X_WO.inverse() @ grasp.X_WG
+    X_drop = RigidTransform(X_WO.rotation(), np.asarray(layout.SINK_DROP_XYZ_M)) @ X_OG
+    X_lift = RigidTransform(grasp.X_WG.rotation(), grasp.X_WG.translation() + [0, 0, 0.2])
+    plan = _pick(model, q_start, t0_s, grasp, X_lift)
+    t = plan[-1].t_s
+    q_drop = _ik(model, X_drop, plan[-1].q, "over the sink")
+    t += _move_s(plan[-1].q, q_drop, 0.8, 1.0)
+    plan += [W(t, q_drop, 0.0), W(t + 0.5, q_drop, OPEN_M), W(t + 1.0, q_drop, OPEN_M)]
+    return plan
+
+
+def rack_bar_W(rack_name: str, out_m: float) -> np.ndarray:
+    """World position of a rack's handle bar when the rack is `out_m` out."""
+    r = layout.rack(rack_name)
+    return np.array([r.center_in_x_m - out_m - r.inner_size_m[0] / 2 - RACK_WIRE_M / 2, 0.0,
+                     r.floor_z_m + r.wall_height_m + RACK_HANDLE_GAP_M[rack_name]])
+
+
+_RACK_PITCH_DEG = {"top": 0.0, "bottom": 15.0}  # the bottom rack's bar is low: reach down to it
+
+
+def move_rack(model, q_start, t0_s: float, rack_name: str, out_now_m: float, out_goal_m: float
+              ) -> list[motions.Waypoint]:
+    """Slide a rack from `out_now_m` to `out_goal_m` (0: pushed in) by its handle bar. Out:
+    grip the bar (fingers closing across it) and pull, let go, back off. In: the closed
+    fingertips push the bar straight in, 1 cm past the goal (the joint's limit stops a rack
+    pushed fully in), then back off."""
+    R = RotationMatrix.MakeYRotation(math.radians(_RACK_PITCH_DEG[rack_name])) @ R_WG_FORWARD_BAR \
+        @ RotationMatrix.MakeZRotation(math.pi)
+    approach = R.matrix()[:, 2]
+    bar = rack_bar_W(rack_name, out_now_m)
+    pulling = out_goal_m > out_now_m
+    grip = bar + (0.015 if pulling else -(HANDLE_BAR_M / 2 + 0.012)) * approach
+    X_grip = RigidTransform(R, grip)
+    X_goal = RigidTransform(R, grip - [out_goal_m - out_now_m - (0.0 if pulling else 0.01), 0, 0])
+    X_back = RigidTransform(R, X_goal.translation() - 0.03 * approach)  # the fingertips clear the bar
+    X_up = RigidTransform(R, X_back.translation() - 0.04 * approach + [0, 0, 0.04])
+    width = BAR_OPEN_M if pulling else 0.0
+    t = t0_s
+    # Seeded from the home posture, not from wherever the arm is: from there the whole slide
+    # stays on one branch of the arm's IK (near the base, other branches run out of reach).
+    qa = _ik(model, RigidTransform(R, grip - 0.10 * approach), panda.HOME_Q, f"{rack_name} rack handle")
+    t += _move_s(q_start, qa)
+    plan = [W(t0_s, np.asarray(q_start, float), width), W(t, qa, width)]
+    plan += _line(model, RigidTransform(R, grip - 0.10 * approach), X_grip, qa, t, t + 0.8,
+                  width, "to the handle")
+    t += 0.8
+    if pulling:
+        plan += [W(t + 0.5, plan[-1].q, 0.0), W(t + 0.8, plan[-1].q, 0.0)]
+        t += 0.8
+    dur = 1.0 + 5.0 * abs(out_goal_m - out_now_m)  # slowly: a pulled bar is held by friction alone
+    plan += _line(model, X_grip, X_goal, plan[-1].q, t, t + dur, 0.0, f"sliding the {rack_name} rack")
+    t += dur
+    plan += [W(t + 0.4, plan[-1].q, BAR_OPEN_M)]
+    t += 0.4
+    plan += _line(model, X_goal, X_back, plan[-1].q, t, t + 0.5, BAR_OPEN_M, "off the handle")
+    try:  # further away and up, where the arm reaches (a rack pulled out ends close to the base)
+        plan += _line(model, X_back, X_up, plan[-1].q, t + 0.5, t + 1.0, BAR_OPEN_M, "up from the handle")
+    except CannotExecute:
+        pass
+    return plan
+
+
+def X_WDoor(theta_rad: float) -> RigidTransform:
+    """The door's hinge frame at an opening angle."""
+    d = layout.DISHWASHER
+    return RigidTransform(RotationMatrix.MakeYRotation(-theta_rad), [d.front_x_m, 0, d.hinge_z_m])
+
+
+def open_door(model, q_start, t0_s: float, pull_rad: float = 0.3) -> list[motions.Waypoint]:
+    """Pinch the door's handle bar and pull the door `pull_rad` open along its arc, let go,
+    reach over its top edge and push its inner face down along the arc until the hinge's
+    limit stops it (lying flat)."""
+    d = layout.DISHWASHER
+    R_fwd, R_down = R_WG_FORWARD_BAR, motions.R_WG_DOWN_X
+    p_D_bar = np.array([-d.door_thickness_m - HANDLE_GAP_M, 0, d.door_length_m - 0.06])
+    X_DG = X_WDoor(0).inverse() @ RigidTransform(R_fwd, (X_WDoor(0) @ p_D_bar) + [0.015, 0, 0])
+
+    def on_inner_face(theta, s_m=0.45, depth_m=0.01):  # the TCP, fingertips on the face
+        u = np.array([-np.sin(theta), 0, np.cos(theta)])
+        n = np.array([np.cos(theta), 0, np.sin(theta)])
+        tip = np.array([d.front_x_m, 0, d.hinge_z_m]) + s_m * u - depth_m * n
+        return RigidTransform(R_down, tip + [0, 0, 0.01])
+
+    X_grip = X_WDoor(0) @ X_DG
+    qa = _ik(model, RigidTransform(R_fwd, X_grip.translation() - [0.10, 0, 0]), q_start, "door handle")
+    qb = _ik(model, X_grip, qa, "door handle")
+    t = t0_s + _move_s(q_start, qa)
+    plan = [W(t0_s, np.asarray(q_start, float), OPEN_M), W(t, qa, BAR_OPEN_M),
+            W(t + 1.0, qb, BAR_OPEN_M), W(t + 1.8, qb, 0.0), W(t + 2.3, qb, 0.0)]
+    t += 2.3
+    q = qb
+    for i in range(1, 9):  # the grasp rides the door's rotation
+        q = _ik(model, X_WDoor(pull_rad * i / 8) @ X_DG, q, "pulling the door")
+        plan.append(W(t + 2.0 * motions.smooth_time(i / 8), q, 0.0, smooth=False))
+    t += 2.5
+    X_rel = X_WDoor(pull_rad) @ X_DG
+    plan.append(W(t, q, BAR_OPEN_M))  # let go
+    top_edge = X_WDoor(pull_rad) @ np.array([0, 0, d.door_length_m])
+    X_back = RigidTransform(R_fwd, X_rel.translation() - [0.06, 0, 0])
+    X_up = RigidTransform(R_fwd, [X_back.translation()[0], 0, top_edge[2] + 0.12])
+    X_touch = on_inner_face(pull_rad, depth_m=0.0)
+    X_above = RigidTransform(R_down, [X_touch.translation()[0], 0, X_up.translation()[2]])
+    plan += _line(model, X_rel, X_back, q, t, t + 0.7, BAR_OPEN_M, "off the handle")
+    plan += _line(model, X_back, X_up, plan[-1].q, t + 0.7, t + 1.7, BAR_OPEN_M, "over the door")
+    q_turn = _ik(model, RigidTransform(R_down, X_up.translation()), plan[-1].q, "over the door")
+    plan.append(W(t + 2.7, q_turn, 0.0))
+    plan += _line(model, RigidTransform(R_down, X_up.translation()), X_above, q_turn, t + 2.7, t + 3.7,
+                  0.0, "over the door")
+    plan += _line(model, X_above, X_touch, plan[-1].q, t + 3.7, t + 4.7, 0.0, "onto the door")
+    q, t = plan[-1].q, t + 4.7
+    for i in range(1, 17):  # push along the arc, down to flat
+        q = _ik(model, on_inner_face(pull_rad + (1.5 - pull_rad) * i / 16), q, "pushing the door")
+        plan.append(W(t + 3.0 * motions.smooth_time(i / 16), q, 0.0, smooth=False))
+    t += 3.0
+    X_end = on_inner_face(1.5)
+    X_clear = RigidTransform(R_down, X_end.translation() + [0, 0, 0.25])
+    plan += _line(model, X_end, X_clear, q, t + 0.3, t + 1.3, 0.0, "up from the door")
+    return plan
+
+
+def close_door(model, q_start, t0_s: float) -> list[motions.Waypoint]:
+    """Not reachable with this layout: the open door's free edge lies 6 cm above the floor,
+    2 cm in front of the robot's pedestal, and the handle faces the floor."""
+    raise CannotExecute("closing the door: its free edge, lying flat 0.14 m from the robot's "
+                        "base and 6 cm above the floor, is out of the arm's reach in this layout")
