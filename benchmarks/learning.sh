@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The learned planner's figures: closed-loop evaluation of the shipped checkpoint in the
-# four settings (with the expert, random-feasible and GNN-IL baselines), and the policy
+# four settings (with the expert, random-feasible, GNN-IL and GNN-RL baselines: evaluate's
+# defaults models/ttp/baselines/gnn_il and gnn_rl, each skipped if absent), and the policy
 # latency benchmark. Writes benchmarks/results/eval_<setting>.json and policy.json and
 # records the evaluations in models/ttp/card.md. Run from the repository root.
 set -euo pipefail
