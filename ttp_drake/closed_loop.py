@@ -184,7 +184,10 @@ def _finish_slide(parts: ClosedLoopDiagram, simulator: Simulator, model, rack_na
         if abs(out - goal) <= SLIDE_TOLERANCE_M:
             break
         q = d.GetOutputPort("panda.position_measured").Eval(ctx)
-        waypoints = P.move_rack(model, q, ctx.get_time(), rack_name, out, goal)
+        try:
+            waypoints = P.move_rack(model, q, ctx.get_time(), rack_name, out, goal)
+        except P.CannotExecute as e:  # left where it is; a placement there says if it matters
+            return f"{name.split(' (')[0]} (stopped {out:.2f} m out: {e})"
         parts.controller.set_plan(parts.controller.GetMyMutableContextFromRoot(ctx), Plan(waypoints, name))
         simulator.AdvanceTo(waypoints[-1].t_s + settle_s)
         name = f"{name.split(' (')[0]} ({stroke} strokes)"

@@ -199,8 +199,6 @@ def move_rack(model, q_start, t0_s: float, rack_name: str, out_now_m: float, out
     grip = bar + (0.015 if pulling else -(HANDLE_BAR_M / 2 + 0.012)) * approach
     X_grip = RigidTransform(R, grip)
     X_goal = RigidTransform(R, grip - [out_goal_m - out_now_m - (0.0 if pulling else 0.01), 0, 0])
-    X_back = RigidTransform(R, X_goal.translation() - 0.03 * approach)  # the fingertips clear the bar
-    X_up = RigidTransform(R, X_back.translation() - 0.04 * approach + [0, 0, 0.04])
     width = BAR_OPEN_M if pulling else 0.0
     t = t0_s
     # Seeded from the home posture, not from wherever the arm is: from there the whole slide
@@ -219,7 +217,17 @@ def move_rack(model, q_start, t0_s: float, rack_name: str, out_now_m: float, out
     t += dur
     plan += [W(t + 0.4, plan[-1].q, BAR_OPEN_M)]
     t += 0.4
-    plan += _line(model, X_goal, X_back, plan[-1].q, t, t + 0.5, BAR_OPEN_M, "off the handle")
+    # Back off until the fingertips clear the bar (2.1 cm at least); near the base, where a
+    # rack pulled out ends, the arm reaches only so far, so the shortest that works.
+    for back_m in (0.03, 0.025, 0.022):
+        X_back = RigidTransform(R, X_goal.translation() - back_m * approach)
+        try:
+            plan += _line(model, X_goal, X_back, plan[-1].q, t, t + 0.5, BAR_OPEN_M, "off the handle")
+            break
+        except CannotExecute:
+            if back_m == 0.022:
+                raise
+    X_up = RigidTransform(R, X_back.translation() - 0.04 * approach + [0, 0, 0.04])
     try:  # further away and up, where the arm reaches (a rack pulled out ends close to the base)
         plan += _line(model, X_back, X_up, plan[-1].q, t + 0.5, t + 1.0, BAR_OPEN_M, "up from the handle")
     except CannotExecute:
