@@ -38,7 +38,8 @@ def short(reports: dict[str, dict]) -> str:
         p = r["policies"]
         cells = [p["ttp"][k] for k in KEYS[:4]]
         for b in ("gnn_il", "gnn_rl"):
-            cells += [p[b]["packing_efficiency"], p[b]["inverse_edit_distance"]] if b in p else [float("nan")] * 2
+            row = p.get(b, {"packing_efficiency": float("nan"), "inverse_edit_distance": float("nan")})
+            cells += [row["packing_efficiency"], row["inverse_edit_distance"]]
         cells.append(p["random"]["packing_efficiency"])
         rows.append(f"| {LABEL.get(s, s)} | " + " | ".join(f"{c:.3f}" for c in cells) + " |")
     return "\n".join(rows)

@@ -12,6 +12,7 @@ from ttp_drake.hardware.franka import FrankaError, check_joint_targets, hand_com
 from ttp_drake.hardware.realsense import depth_to_image, image_to_depth_u16
 from ttp_drake.scenario import HardwareDriver, load_scenario
 from ttp_drake.scene.models import MODELS_DIR
+from ttp_drake.task import layout
 
 HARDWARE_YAML = MODELS_DIR.parent / "diagrams" / "hardware.yaml"
 SHARED_PORTS = ["panda.position_measured", "panda.velocity_estimated", "panda.state_estimated",
@@ -171,3 +172,56 @@ def test_perception_reads_the_same_dishes_through_the_realsense_drivers(franka_s
             d.X_WO.GetDeterministicValue().translation() - o.pose_W[:3]))
         assert spawn.category == o.category
         assert np.linalg.norm(spawn.X_WO.GetDeterministicValue().translation()[:2] - o.pose_W[:2]) < 0.01
+
+
+@pytest.mark.slow
+def test_the_closed_loop_drives_the_hardware_station(franka_sim):
+    """The same closed-loop diagram on the hardware station: perception through the RealSense
+    drivers, the planner's first decision (the door is open: pull the top rack out), its
+    primitive streamed to the arm and hand through franky (franky-sim on 127.0.0.1), the arm
+    going where the plan ends, the dishwasher's book-keeping updated. (franky-sim's robot stands
+    on its floor, not on a pedestal, so what the primitives reach near or below the base's
+    height its floor stops.)"""
+    from pydrake.systems.analysis import Simulator
+
+    from ttp_drake.closed_loop import MakeClosedLoopDiagram, run_episode
+    from ttp_drake.hardware.station import MakeHardwareStation
+    from ttp_drake.station import MakeStation, fix_commands
+    from ttp_drake.task.policy import ExpertPolicy, prompt_from_steps
+    from ttp_drake.task.preferences import Preference
+    from ttp_drake.task.scenes import random_scene
+    from ttp_drake.task.session import record_expert
+
+    sim_scenario = load_scenario()
+    sim_station = MakeStation(sim_scenario)
+    sim_ctx = sim_station.CreateDefaultContext()
+    fix_commands(sim_station, sim_ctx, sim_scenario)
+    scenario = _hardware_scenario()
+    scenario.dishwasher.door_rad = layout.DISHWASHER.door_open_rad
+    cams = _software_cameras(scenario)
+    for cam, cfg in zip(cams, sim_scenario.cameras):
+        cam.push(sim_station.GetOutputPort(f"{cfg.name}.rgb_image").Eval(sim_ctx).data,
+                 sim_station.GetOutputPort(f"{cfg.name}.depth_image").Eval(sim_ctx).data[:, :, 0])
+    time.sleep(0.1)
+    arm, gripper = franka_sim
+    pref = Preference("cups", "top", ("cup",), ("big_bowl",))
+    demo = record_expert(random_scene(np.random.default_rng(0), 8), pref, "full", np.random.default_rng(0))
+    prompt = prompt_from_steps([s.state for s in demo.steps], demo.actions, pref)
+    parts = MakeClosedLoopDiagram(scenario, ExpertPolicy(), prompt,
+                                  station=MakeHardwareStation(scenario, arm, gripper, cams))
+    simulator = Simulator(parts.diagram)
+    simulator.set_target_realtime_rate(1.0)
+    q_start = np.array(arm.current_joint_state.position)
+    rep = run_episode(parts, simulator, max_steps=1, settle_s=0.5)
+    assert [s.primitive for s in rep.steps] == ["pull out the top rack"] and rep.steps[0].ok, rep.steps
+    assert rep.where == {} and rep.failure == "out of steps (1)"
+    ctx = simulator.get_context()
+    simulator.AdvanceTo(ctx.get_time() + 5.0)  # franky-sim runs the arm at 0.2 of its dynamics
+    plan = parts.controller.plan(parts.controller.GetMyContextFromRoot(ctx))
+    q = parts.diagram.GetOutputPort("panda.position_measured").Eval(ctx)
+    # franky-sim's floor stops the hand a few cm short of the handle's height; the arm went
+    # there all the same
+    goal = plan.waypoints[-1].q
+    assert np.linalg.norm(q - goal) < 0.25 * np.linalg.norm(q_start - goal)
+    dw = parts.diagram.GetOutputPort("dishwasher.state").Eval(ctx)[:3]
+    assert dw == pytest.approx([layout.DISHWASHER.door_open_rad, layout.rack("top").travel_m, 0.0])

@@ -11,7 +11,8 @@ cameras look again. Dishes move only through contact with the fingers.
 An action the arm cannot do (see `primitives.CannotExecute`) ends the episode with the reason;
 so does a decision the rules forbid in the perceived state, and running out of steps. The
 report says, from the plant's ground truth, where every dish ended, so a dish that slipped or
-missed its rack is seen as such (the truth is for the report only; no decision reads it).
+missed its rack is seen as such (the truth is for the report only; no decision reads it; a
+hardware station, which has none, reports the steps only).
 """
 
 from __future__ import annotations
@@ -50,10 +51,12 @@ class ClosedLoopDiagram:
     controller: PickPlaceController
 
 
-def MakeClosedLoopDiagram(scenario: Scenario, policy: Policy, prompt: Prompt, meshcat=None
-                          ) -> ClosedLoopDiagram:
+def MakeClosedLoopDiagram(scenario: Scenario, policy: Policy, prompt: Prompt, meshcat=None,
+                          station: Diagram | None = None) -> ClosedLoopDiagram:
+    """The whole diagram on `scenario`'s station (simulated, or hardware drivers when the
+    scenario says `hardware: true`), or on a station built already (`station`)."""
     builder = DiagramBuilder()
-    station = builder.AddNamedSystem("station", MakeStation(scenario, meshcat))
+    station = builder.AddNamedSystem("station", station or MakeStation(scenario, meshcat))
     perception = add_perception(builder, station, scenario.cameras)
     planner = builder.AddSystem(TtpPlanner(policy, prompt))
     controller = builder.AddSystem(PickPlaceController(scenario.panda.q0, scenario.panda.hand_width0_m))
@@ -64,7 +67,7 @@ def MakeClosedLoopDiagram(scenario: Scenario, policy: Policy, prompt: Prompt, me
         builder.Connect(controller.GetOutputPort(name), station.GetInputPort(name))
     builder.ExportOutput(planner.GetOutputPort("decision"), "decision")
     builder.ExportOutput(perception.tokenizer.GetOutputPort("observation"), "observation")
-    for name in ("body_poses", "dishwasher.state", "panda.position_measured"):
+    for name in ("dishwasher.state", "panda.position_measured"):  # ports of both kinds of station
         builder.ExportOutput(station.GetOutputPort(name), name)
     diagram = builder.Build()
     diagram.set_name("ttp_closed_loop")
@@ -194,9 +197,23 @@ def _finish_slide(parts: ClosedLoopDiagram, simulator: Simulator, model, rack_na
     return name
 
 
+def has_ground_truth(station) -> bool:
+    """A simulated station has a plant to report from; a hardware station has none."""
+    return station.HasSubsystemNamed("plant")
+
+
+def _record_toggle(parts: ClosedLoopDiagram, ctx, perceived: Perceived, a: Action) -> None:
+    """A hardware dishwasher has no joint sensors: its book-keeping takes what the primitive did."""
+    book = parts.station.GetSubsystemByName("dishwasher_bookkeeping")
+    flags = {"door": perceived.observation.door_open, **perceived.observation.rack_out}
+    flags[str(a.target)] = not flags[str(a.target)]
+    book.record(book.GetMyMutableContextFromRoot(ctx), door_open=flags["door"], top_out=flags["top"],
+                bottom_out=flags["bottom"])
+
+
 def _dish_at(parts: ClosedLoopDiagram, ctx, perceived: Perceived, a: Action) -> str | None:
     """The station's dish (ground truth) nearest the perceived dish an action moves."""
-    if a.kind == "toggle":
+    if a.kind == "toggle" or not has_ground_truth(parts.station):
         return None
     od = next(o for o in perceived.observation.dishes if o.ref == int(a.target))
     truth = dish_poses(parts.station, ctx)
@@ -248,7 +265,9 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
                                    float(dw[1 if a.rack == "top" else 2]))
         parts.controller.set_plan(ctrl_ctx, Plan(waypoints, name))
         simulator.AdvanceTo(waypoints[-1].t_s + settle_s)
-        if a.kind == "toggle" and a.target in layout.RACKS:
+        if a.kind == "toggle" and not has_ground_truth(parts.station):
+            _record_toggle(parts, ctx, perceived, a)
+        elif a.kind == "toggle" and a.target in layout.RACKS:
             name = _finish_slide(parts, simulator, model, a.target, name, settle_s)
         step = StepReport(t, str(a), name, ctx.get_time())
         if moved is not None:
@@ -266,8 +285,9 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
             break
     else:
         report.failure = f"out of steps ({max_steps})"
-    truth = dish_poses(parts.station, ctx)
-    report.where = {dd.name: where_is(truth[dd.name].translation()) for dd in station_dishes(parts.station)}
+    if has_ground_truth(parts.station):
+        truth = dish_poses(parts.station, ctx)
+        report.where = {d.name: where_is(truth[d.name].translation()) for d in station_dishes(parts.station)}
     report.sim_time_s = ctx.get_time()
     return report
 

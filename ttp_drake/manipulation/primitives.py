@@ -257,7 +257,8 @@ def open_door(model, q_start, t0_s: float, pull_rad: float = 0.3) -> list[motion
         return RigidTransform(R_down, tip + [0, 0, 0.01])
 
     X_grip = X_WDoor(0) @ X_DG
-    qa = _ik(model, RigidTransform(R_fwd, X_grip.translation() - [0.10, 0, 0]), q_start, "door handle")
+    # From the home posture, as for the racks: the door's arc then stays on one IK branch.
+    qa = _ik(model, RigidTransform(R_fwd, X_grip.translation() - [0.10, 0, 0]), panda.HOME_Q, "door handle")
     qb = _ik(model, X_grip, qa, "door handle")
     t = t0_s + _move_s(q_start, qa)
     plan = [W(t0_s, np.asarray(q_start, float), OPEN_M), W(t, qa, BAR_OPEN_M),
