@@ -122,8 +122,10 @@ def rack_target_W(rack_name: str, cand: layout.Candidate, out_m: float) -> np.nd
 
 
 def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q_now: np.ndarray,
-                dishwasher_q: np.ndarray, t0_s: float) -> tuple[str, list[motions.Waypoint]]:
-    """The primitive (its name and joint plan) that carries out `action`; CannotExecute if none."""
+                dishwasher_q: np.ndarray, t0_s: float, skip_grasps: int = 0
+                ) -> tuple[str, list[motions.Waypoint]]:
+    """The primitive (its name and joint plan) that carries out `action`; CannotExecute if none.
+    `skip_grasps`: how many of the best grasps of this dish already missed (tried last)."""
     door, top, bottom = (float(v) for v in dishwasher_q[:3])
     if action.kind == "toggle":
         if action.target == "door":
@@ -136,6 +138,8 @@ def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q
         return f"{verb} the {action.target} rack", P.move_rack(model, q_now, t0_s, action.target, out, goal)
     od = next(o for o in perceived.observation.dishes if o.ref == int(action.target))
     cands = G.select_grasps(model, od.category, od.pose_W, q_now, obstacles(perceived, od.ref), top_k=8)
+    k = skip_grasps % len(cands) if cands else 0
+    cands = cands[k:] + cands[:k]
     if not cands:
         raise P.CannotExecute(f"no reachable, collision-free pinch of the {od.category} at "
                               f"{np.round(od.pose_W[:3], 3).tolist()}")
@@ -202,6 +206,14 @@ def has_ground_truth(station) -> bool:
     return station.HasSubsystemNamed("plant")
 
 
+def _dish_key(perceived: Perceived, a: Action) -> tuple:
+    """A perceived dish across decisions (perception renumbers them): category and place."""
+    if a.kind == "toggle":
+        return ()
+    od = next(o for o in perceived.observation.dishes if o.ref == int(a.target))
+    return (od.category, *np.round(np.asarray(od.pose_W[:2]) / 0.02).astype(int).tolist())
+
+
 def _record_toggle(parts: ClosedLoopDiagram, ctx, perceived: Perceived, a: Action) -> None:
     """A hardware dishwasher has no joint sensors: its book-keeping takes what the primitive did."""
     book = parts.station.GetSubsystemByName("dishwasher_bookkeeping")
@@ -231,6 +243,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
     ctrl_ctx = parts.controller.GetMyMutableContextFromRoot(ctx)
     model = motions.arm_model()
     report = EpisodeReport()
+    misses: dict[tuple, int] = {}  # perceived dish (category, where) -> grasps that missed it
     simulator.AdvanceTo(ctx.get_time() + settle_s)
     for t in range(max_steps):
         d.GetInputPort("timestep").FixValue(ctx, [t])
@@ -248,7 +261,8 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         q = d.GetOutputPort("panda.position_measured").Eval(ctx)
         dw = d.GetOutputPort("dishwasher.state").Eval(ctx)
         try:
-            name, waypoints = plan_action(model, a, perceived, q, dw, ctx.get_time())
+            name, waypoints = plan_action(model, a, perceived, q, dw, ctx.get_time(),
+                                          misses.get(_dish_key(perceived, a), 0))
         except P.CannotExecute as e:
             step = StepReport(t, str(a), "-", ctx.get_time(), ok=False, reason=str(e))
             report.steps.append(step)
@@ -277,6 +291,8 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
                 step.error_m = float(np.linalg.norm(p - target[:3]))
             if step.ended_in == before:
                 step.ok, step.reason = False, f"the {step.dish} is still on the {before}: the grasp missed"
+                key = _dish_key(perceived, a)
+                misses[key] = misses.get(key, 0) + 1
         report.steps.append(step)
         if on_step:
             on_step(step)

@@ -90,10 +90,20 @@ def place_X_WO(category_name: str, pose_W, X_WG: RigidTransform, target_W, side:
     return RigidTransform(M @ X_WO.rotation(), p_t)
 
 
+FAR_RAD = 1.0
+
+
 def _pick(model, q_start, t0_s: float, grasp: Grasp, X_lift: RigidTransform) -> list[motions.Waypoint]:
-    """To the pre-grasp, straight down, pinch, straight up to X_lift."""
-    t = t0_s + _move_s(q_start, grasp.q_pre)
-    plan = [W(t0_s, np.asarray(q_start, float), OPEN_M), W(t, grasp.q_pre, OPEN_M)]
+    """To the pre-grasp (through the home posture when the arm is far from it: a straight joint
+    move from a folded pose, after a rack or the door, can sweep the hand through the
+    dishes), straight down, pinch, straight up to X_lift."""
+    plan = [W(t0_s, np.asarray(q_start, float), OPEN_M)]
+    t = t0_s
+    if float(np.max(np.abs(grasp.q_pre - np.asarray(q_start)))) > FAR_RAD:
+        t += _move_s(q_start, panda.HOME_Q)
+        plan.append(W(t, np.asarray(panda.HOME_Q), OPEN_M))
+    t += _move_s(plan[-1].q, grasp.q_pre)
+    plan.append(W(t, grasp.q_pre, OPEN_M))
     plan += _line(model, grasp.X_WPre, grasp.X_WG, grasp.q_pre, t, t + 1.0, OPEN_M, "grasp descent")
     t += 1.0
     plan += [W(t + 0.6, plan[-1].q, 0.0), W(t + 1.0, plan[-1].q, 0.0)]  # pinch, settle
