@@ -213,11 +213,18 @@ def move_rack(model, q_start, t0_s: float, rack_name: str, out_now_m: float, out
     t = t0_s
     # Seeded from the home posture, not from wherever the arm is: from there the whole slide
     # stays on one branch of the arm's IK (near the base, other branches run out of reach).
-    qa = _ik(model, RigidTransform(R, grip - 0.10 * approach), panda.HOME_Q, f"{rack_name} rack handle")
+    # A handle close to the base (a rack already part out) leaves less room to come in from.
+    for reach_m in (0.10, 0.06, 0.04):
+        X_pre = RigidTransform(R, grip - reach_m * approach)
+        try:
+            qa = _ik(model, X_pre, panda.HOME_Q, f"{rack_name} rack handle")
+            break
+        except CannotExecute:
+            if reach_m == 0.04:
+                raise
     t += _move_s(q_start, qa)
     plan = [W(t0_s, np.asarray(q_start, float), width), W(t, qa, width)]
-    plan += _line(model, RigidTransform(R, grip - 0.10 * approach), X_grip, qa, t, t + 0.8,
-                  width, "to the handle")
+    plan += _line(model, X_pre, X_grip, qa, t, t + 0.8, width, "to the handle")
     t += 0.8
     if pulling:
         plan += [W(t + 0.5, plan[-1].q, 0.0), W(t + 0.8, plan[-1].q, 0.0)]
