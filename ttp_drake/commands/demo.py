@@ -124,7 +124,7 @@ def run(args) -> int:
         print(f"\ncarrying the plan out with the arm, one decision at a time on what the cameras see "
               f"(at most {args.max_steps}):")
         names = {d.name: d.category for d in station_dishes(parts.station)}
-        ep = run_episode(parts, sim, args.max_steps, settle_s=0.0, on_step=print_step)
+        ep = run_episode(parts, sim, args.max_steps, on_step=print_step)
         print(f"the arm carried out {sum(s.ok for s in ep.steps)} actions in {ep.sim_time_s:.0f} s of "
               f"simulated time; {'complete' if ep.complete else 'stopped: ' + str(ep.failure)}")
         for where in ("top", "bottom", "sink", "counter", "floor", "elsewhere"):
