@@ -2,9 +2,9 @@
 
 The perception-to-decision half of the architecture's diagram (section 1): station (sim or,
 later, hardware) -> PointCloudFusion -> ObjectSegmenter -> Tokenizer -> TtpPlanner. The
-planner's ``decision`` output and the decision ``timestep`` input are exported. Executing a
-decision with the arm (grasp selection, pick-and-place and dishwasher primitives) is the
-next layer and is not part of this diagram yet.
+planner's ``decision`` output and the decision ``timestep`` input are exported, the arm's
+commands left as inputs. `ttp_drake.closed_loop.MakeClosedLoopDiagram` is the same diagram with
+grasp selection and the arm's controller closing the loop.
 """
 
 from __future__ import annotations
