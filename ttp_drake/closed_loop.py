@@ -27,10 +27,11 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 from ttp_drake.manipulation import grasps as G
 from ttp_drake.manipulation import primitives as P
 from ttp_drake.perception.observation import Perceived, state_from_observation
+from ttp_drake.planning import add_planner
 from ttp_drake.scenario import Scenario
 from ttp_drake.scene import motions
 from ttp_drake.station import MakeStation, dish_poses, station_dishes
-from ttp_drake.systems.perception import PerceptionSystems, add_perception
+from ttp_drake.systems.perception import PerceptionSystems
 from ttp_drake.systems.pick_place_controller import PickPlaceController, Plan
 from ttp_drake.systems.ttp_planner import TtpPlanner
 from ttp_drake.task import layout
@@ -57,16 +58,10 @@ def MakeClosedLoopDiagram(scenario: Scenario, policy: Policy, prompt: Prompt, me
     scenario says `hardware: true`), or on a station built already (`station`)."""
     builder = DiagramBuilder()
     station = builder.AddNamedSystem("station", station or MakeStation(scenario, meshcat))
-    perception = add_perception(builder, station, scenario.cameras)
-    planner = builder.AddSystem(TtpPlanner(policy, prompt))
+    perception, planner = add_planner(builder, station, scenario, policy, prompt)
     controller = builder.AddSystem(PickPlaceController(scenario.panda.q0, scenario.panda.hand_width0_m))
-    builder.Connect(perception.tokenizer.GetOutputPort("observation"), planner.GetInputPort("observation"))
-    timestep = builder.ExportInput(planner.GetInputPort("timestep"), "timestep")
-    builder.ConnectInput(timestep, perception.tokenizer.GetInputPort("timestep"))
     for name in ("panda.position", "hand.position"):
         builder.Connect(controller.GetOutputPort(name), station.GetInputPort(name))
-    builder.ExportOutput(planner.GetOutputPort("decision"), "decision")
-    builder.ExportOutput(perception.tokenizer.GetOutputPort("observation"), "observation")
     for name in ("dishwasher.state", "panda.position_measured"):  # ports of both kinds of station
         builder.ExportOutput(station.GetOutputPort(name), name)
     diagram = builder.Build()

@@ -42,15 +42,23 @@ def write_json_atomic(path: str | os.PathLike, obj: object) -> Path:
     return write_text_atomic(path, json.dumps(obj, indent=1) + "\n")
 
 
+def _read_text(path: Path, what: str) -> str:
+    from ttp_drake.errors import UserError
+
+    try:
+        return path.read_text()
+    except OSError as e:
+        raise UserError(f"{path}: cannot read {what}: {e.strerror}") from None
+
+
 def read_json(path: str | os.PathLike, what: str):
     """The parsed JSON file; a missing/unreadable file or bad JSON is one UserError line."""
     from ttp_drake.errors import UserError
 
     path = Path(path)
+    text = _read_text(path, what)
     try:
-        return json.loads(path.read_text())
-    except OSError as e:
-        raise UserError(f"{path}: cannot read {what}: {e.strerror}") from None
+        return json.loads(text)
     except json.JSONDecodeError as e:
         raise UserError(f"{path}: not valid JSON: {e.msg} at line {e.lineno}") from None
 
@@ -62,9 +70,8 @@ def read_yaml(path: str | os.PathLike, what: str):
     from ttp_drake.errors import UserError
 
     path = Path(path)
+    text = _read_text(path, what)
     try:
-        return yaml.safe_load(path.read_text())
-    except OSError as e:
-        raise UserError(f"{path}: cannot read {what}: {e.strerror}") from None
+        return yaml.safe_load(text)
     except yaml.YAMLError as e:
         raise UserError(f"{path}: not valid YAML: {str(e).splitlines()[0]}") from None

@@ -28,19 +28,27 @@ class PlanningDiagram:
     planner: TtpPlanner
 
 
-def MakePlanningDiagram(scenario: Scenario, policy: Policy, prompt: Prompt, meshcat=None) -> PlanningDiagram:
-    builder = DiagramBuilder()
-    station = builder.AddNamedSystem("station", MakeStation(scenario, meshcat))
+def add_planner(builder: DiagramBuilder, station, scenario: Scenario, policy: Policy, prompt: Prompt
+                ) -> tuple[PerceptionSystems, TtpPlanner]:
+    """Adds perception and the planner after `station` (already in `builder`) and exports the
+    decision ``timestep`` input and the ``decision`` and ``observation`` outputs."""
     perception = add_perception(builder, station, scenario.cameras)
     planner = builder.AddSystem(TtpPlanner(policy, prompt))
     builder.Connect(perception.tokenizer.GetOutputPort("observation"), planner.GetInputPort("observation"))
     # One exported input feeds both: the tokens' timestep is the decision's index.
     timestep = builder.ExportInput(planner.GetInputPort("timestep"), "timestep")
     builder.ConnectInput(timestep, perception.tokenizer.GetInputPort("timestep"))
-    for name in ("panda.position", "hand.position"):
-        builder.ExportInput(station.GetInputPort(name), name)
     builder.ExportOutput(planner.GetOutputPort("decision"), "decision")
     builder.ExportOutput(perception.tokenizer.GetOutputPort("observation"), "observation")
+    return perception, planner
+
+
+def MakePlanningDiagram(scenario: Scenario, policy: Policy, prompt: Prompt, meshcat=None) -> PlanningDiagram:
+    builder = DiagramBuilder()
+    station = builder.AddNamedSystem("station", MakeStation(scenario, meshcat))
+    perception, planner = add_planner(builder, station, scenario, policy, prompt)
+    for name in ("panda.position", "hand.position"):
+        builder.ExportInput(station.GetInputPort(name), name)
     builder.ExportOutput(station.GetOutputPort("body_poses"), "body_poses")
     diagram = builder.Build()
     diagram.set_name("ttp_planning")
