@@ -3,7 +3,12 @@ from pathlib import Path
 
 import pytest
 
-ORIGINAL_SESSIONS = Path(__file__).resolve().parents[1].parent / "shared" / "ttp-original-sessions"
+# The authors' files live beside the checkout (never copied into it): the nearest
+# `shared/ttp-original-sessions` above the repository, so a git worktree finds them too.
+ORIGINAL_SESSIONS = next(
+    (p / "shared" / "ttp-original-sessions" for p in Path(__file__).resolve().parents[1:]
+     if (p / "shared" / "ttp-original-sessions").is_dir()),
+    Path(__file__).resolve().parents[1].parent / "shared" / "ttp-original-sessions")
 
 
 @pytest.fixture

@@ -24,7 +24,7 @@ from ttp_drake.errors import UserError
 from ttp_drake.learning.tensors import Seq, TokenBatch, collate, decision_seqs, prompt_seq
 from ttp_drake.task import preferences as prefs_mod
 from ttp_drake.task.generate import session_files
-from ttp_drake.task.policy import Prompt, prompt_from_steps
+from ttp_drake.task.policy import prompt_from_session
 from ttp_drake.task.session import Session
 
 
@@ -50,12 +50,8 @@ def prompt_candidates(sessions: list[SessionSample], i: int) -> list[int]:
     return [j for j, c in zip(others, cover) if c == best]
 
 
-def session_prompt(session: Session) -> Prompt:
-    return prompt_from_steps([s.state for s in session.steps], session.actions, session.preference)
-
-
 def sample_of(session: Session, path: str = "", by_category: bool = True) -> SessionSample:
-    prompt = session_prompt(session)
+    prompt = prompt_from_session(session, path or "<session>")
     decisions = [d for st in prompt.steps for d in decision_seqs(st, by_category)]
     cats = frozenset(d.category for d in session.initial_state.dishes)
     return SessionSample(session.preference.canonical_name, path, prompt_seq(prompt), decisions, cats)

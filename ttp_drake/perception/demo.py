@@ -31,7 +31,7 @@ import numpy as np
 
 from ttp_drake.errors import UserError, field_error
 from ttp_drake.io import read_json, write_json_atomic
-from ttp_drake.perception.observation import nearest_candidate
+from ttp_drake.task import layout
 from ttp_drake.task.categories import CATEGORY_NAMES
 from ttp_drake.task.layout import RACKS
 from ttp_drake.task.state import Action, Dish, InfeasibleAction, State
@@ -152,7 +152,11 @@ def _match(prev: list[tuple[int, SeenDish]], now: list[SeenDish]) -> tuple[list[
 
 def steps_from_snapshots(snaps: list[Snapshot], where: str = "<snapshots>"
                          ) -> tuple[list[State], list[Action]]:
-    """The task-domain states before each inferred action, and the actions."""
+    """The task-domain states before each inferred action, and the actions.
+
+    Dishes that appear on the counter between two snapshots (a demonstration in the dynamic
+    setting: someone hands the person dishes) join the state after that step's action; a
+    snapshot that shows no change (perception run twice) adds nothing."""
     first = snaps[0]
     dishes = [Dish(i, d.category, "counter", tuple(float(v) for v in d.pose_W))
               for i, d in enumerate(x for x in first.dishes if x.area == "counter")]
@@ -169,44 +173,66 @@ def steps_from_snapshots(snaps: list[Snapshot], where: str = "<snapshots>"
                 if s.rack_out[r] != state.rack_out[r]:
                     a = Action("toggle", r)
                     break
-        if a is None:
-            prev = [(d.id, SeenDish(d.category, np.asarray(d.pose_counter), "counter"))
-                    for d in state.counter_dishes()]
-            gone, appeared = _match(prev, s.dishes)
-            if appeared:
-                raise UserError(f"{w}: a {appeared[0].category} appeared on the counter")
-            if len(gone) != 1:
-                raise UserError(f"{w}: {len(gone)} dishes left the counter since the last snapshot; "
-                                "a demonstration step moves one")
-            dish = state.dish(gone[0])
-            a = _place_of(state, dish, s)
-        try:
-            state.check(a)
-        except InfeasibleAction as e:
-            raise UserError(f"{w}: inferred '{a}' breaks the dishwasher's rules: {e}") from None
-        states.append(state.copy())
-        actions.append(a)
-        state.apply(a)
+        prev = [(d.id, SeenDish(d.category, np.asarray(d.pose_counter), "counter"))
+                for d in state.counter_dishes()]
+        gone, appeared = _match(prev, s.dishes)
+        if a is not None and gone:
+            raise UserError(f"{w}: the {'door' if a.target == 'door' else a.target + ' rack'} moved and "
+                            f"{len(gone)} dish(es) left the counter since the last snapshot; a "
+                            "demonstration step does one thing")
+        if a is None and len(gone) > 1:
+            raise UserError(f"{w}: {len(gone)} dishes left the counter since the last snapshot; "
+                            "a demonstration step moves one")
+        if a is None and gone:
+            a = _place_of(state, state.dish(gone[0]), s)
+        if a is not None:
+            try:
+                state.check(a)
+            except InfeasibleAction as e:
+                raise UserError(f"{w}: inferred '{a}' breaks the dishwasher's rules: {e}") from None
+            states.append(state.copy())
+            actions.append(a)
+            state.apply(a)
+        for n in appeared:
+            state.dishes.append(Dish(len(state.dishes), n.category, "counter",
+                                     tuple(float(v) for v in n.pose_W)))
+    if not actions:
+        raise UserError(f"{where}: snapshots: no step of a demonstration between the {len(snaps)} "
+                        "snapshots (nothing changed)")
     return states, actions
 
 
 def _place_of(state: State, dish: Dish, s: Snapshot) -> Action:
-    """Where `dish` went: a new dish of its category in a rack (nearest free candidate), or the sink."""
-    placed = {(d.location, d.candidate) for d in state.dishes
-              if d.location in RACKS and d.category == dish.category}
+    """Where `dish` went: the dish of its category seen in a pulled-out rack farthest from
+    those placed earlier (a new one), on the free candidate nearest where it was seen; the
+    sink if every such dish is one placed earlier. Perception's poses are a few millimetres
+    off, so the nearest candidate may overlap a neighbour by the clearance: the nearest free
+    one is taken."""
+    best, best_d = None, MATCH_M
     for seen in s.dishes:
-        if seen.category != dish.category or seen.area not in RACKS:
+        if seen.category != dish.category or seen.area not in RACKS or not state.rack_out[seen.area]:
             continue
-        c = nearest_candidate(seen.area, seen.category, seen.pose_W)
-        if (seen.area, c.index) not in placed:
-            return Action("place", dish.id, seen.area, c.index)
+        earlier = [state.dish_pose_W(d)[:2] for d in state.in_rack(seen.area) if d.category == dish.category]
+        dist = min((float(np.linalg.norm(seen.pose_W[:2] - p)) for p in earlier), default=np.inf)
+        if dist > best_d:
+            best, best_d = seen, dist
+    if best is not None:
+        free = state.remaining_candidates(best.area, dish.category, moving=dish.id)
+        if free:
+            c = min(free, key=lambda f: _distance(f, best.pose_W))
+            return Action("place", dish.id, best.area, c.index)
     return Action("sink", dish.id)
 
 
+def _distance(c: layout.Candidate, p_W: np.ndarray) -> float:
+    return float(np.hypot(*(layout.dish_in_rack_pose_W(c, True)[:2] - np.asarray(p_W)[:2])))
+
+
 def load_prompt(path: str | Path):
-    """A `learning.policy.Prompt` from a session file or a snapshots file (told apart by
-    their `format` field)."""
-    from ttp_drake.task.policy import prompt_from_steps
+    """A `task.policy.Prompt` from a session file or a snapshots file (told apart by their
+    `format` field). Whatever cannot be used is one `UserError` line naming the file, the
+    step and why."""
+    from ttp_drake.task.policy import prompt_from_session, prompt_from_steps
     from ttp_drake.task.session import Session
 
     path = Path(path)
@@ -218,6 +244,5 @@ def load_prompt(path: str | Path):
         raise UserError(f"{path}: not a JSON session or snapshots file") from None
     if fmt == FORMAT:
         states, actions = steps_from_snapshots(load_snapshots(path), str(path))
-        return prompt_from_steps(states, actions)
-    s = Session.load(path)
-    return prompt_from_steps([st.state for st in s.steps], s.actions, s.preference)
+        return prompt_from_steps(states, actions, where=str(path))
+    return prompt_from_session(Session.load(path), str(path))

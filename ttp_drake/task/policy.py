@@ -18,12 +18,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
+from ttp_drake.errors import UserError
 from ttp_drake.task.preferences import Preference
-from ttp_drake.task.state import Action, State
+from ttp_drake.task.state import Action, InfeasibleAction, State
 from ttp_drake.task.tokens import (
     Tokens,
     action_pick_ref,
@@ -32,6 +33,9 @@ from ttp_drake.task.tokens import (
     place_options,
     place_tokens,
 )
+
+if TYPE_CHECKING:
+    from ttp_drake.task.session import Session
 
 
 @dataclass
@@ -85,28 +89,43 @@ class Policy(Protocol):
 def demo_step(state: State, action: Action, timestep: int) -> DemoStep:
     """Tokens of one recorded decision and the indices the action chose.
 
-    Raises ValueError if the action does not match any token (a bug in the recording)."""
+    Raises `InfeasibleAction` with the reason if the rules forbid the action in `state`, or if
+    it picks something the cameras cannot see; every action the rules allow has its tokens
+    (the place options are the rules' own: `tokens.place_options`)."""
+    state.check(action)
     pt = pick_tokens(observe(state), timestep)
     ref = action_pick_ref(action)
-    try:
-        pi = pt.refs.index(ref)
-    except ValueError:
-        raise ValueError(f"action {action} picks {ref!r}, which is not among the pick tokens") from None
+    if ref not in pt.refs:
+        raise InfeasibleAction(f"it picks {ref!r}, which the cameras do not see")
+    pi = pt.refs.index(ref)
     if action.kind == "toggle":
         return DemoStep(pt, pi)
     opts = place_options(state, int(action.target))
     cat = state.dish(int(action.target)).category
     qt = place_tokens(cat, opts, timestep)
     matches = [i for i, (a, _pose) in enumerate(opts) if a == action]
-    if not matches:
-        raise ValueError(f"action {action} is not among the place options")
+    if not matches:  # place_options and State.check disagree: a bug, not a user's mistake
+        raise RuntimeError(f"action {action} is allowed by the rules but not among the place options")
     return DemoStep(pt, pi, qt, matches[0])
 
 
 def prompt_from_steps(states: Sequence[State], actions: Sequence[Action],
-                      preference: Preference | None = None) -> Prompt:
-    """A prompt from a recorded demonstration (states before each action, and the actions)."""
-    return Prompt([demo_step(s, a, t) for t, (s, a) in enumerate(zip(states, actions))], preference)
+                      preference: Preference | None = None, where: str = "<demonstration>") -> Prompt:
+    """A prompt from a recorded demonstration (states before each action, and the actions).
+
+    A step that cannot be used is a `UserError` naming `where`, the step and why."""
+    steps = []
+    for t, (s, a) in enumerate(zip(states, actions)):
+        try:
+            steps.append(demo_step(s, a, t))
+        except InfeasibleAction as e:
+            raise UserError(f"{where}: steps[{t}]: {a}: cannot be a prompt step: {e}") from None
+    return Prompt(steps, preference)
+
+
+def prompt_from_session(session: Session, where: str = "<session>") -> Prompt:
+    """The prompt a recorded session demonstrates (with its preference, for the bounds)."""
+    return prompt_from_steps([st.state for st in session.steps], session.actions, session.preference, where)
 
 
 def place_choices(state: State, dish_id: int, timestep: int) -> tuple[Tokens, list[Action]]:
@@ -145,8 +164,6 @@ class RandomFeasiblePolicy:
         self.rng = np.random.default_rng(seed)
 
     def act(self, prompts: Sequence[Prompt], histories: Sequence[History]) -> list[Decision]:
-        from ttp_drake.task.state import InfeasibleAction
-
         out = []
         for h in histories:
             pt = pick_tokens(observe(h.state), h.timestep)

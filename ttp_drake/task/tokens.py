@@ -96,12 +96,15 @@ def pick_tokens(obs: Observation, timestep: int) -> Tokens:
 
 
 def place_options(state: State, dish_id: int) -> list[tuple[Action, np.ndarray]]:
-    """Where a picked dish may go: free candidates in pulled-out racks, then the sink."""
+    """Where a picked dish may go: free candidates in pulled-out racks, then the sink.
+
+    Exactly the places `State.check` allows: a dish taken back out of a pulled-out rack
+    frees its own place (`moving`), as a person re-placing a dish does."""
     d = state.dish(dish_id)
     out = []
     for r in RACKS:
         if state.rack_out[r]:
-            for c in state.remaining_candidates(r, d.category):
+            for c in state.remaining_candidates(r, d.category, moving=dish_id):
                 out.append((Action("place", dish_id, r, c.index), layout.dish_in_rack_pose_W(c, True)))
     out.append((Action("sink", dish_id), layout.sink_pose_W()))
     return out
