@@ -1,4 +1,6 @@
-"""Grasp candidates for a perceived dish, and the choice among them.
+"""The grasp a primitive executes, and the category pinches: grasps from a dish's category and
+perceived pose alone, a sampler (`PinchSampler`) behind the same interface as the antipodal
+one (`grasp_selector` chooses among either's candidates).
 
 A dish is taken with a top-down pinch across its wall (cup, glass, bowls: one finger inside,
 one outside) or its rim (plates), or across a tray's wall. Candidates come from the dish's
@@ -17,6 +19,8 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
+from ttp_drake.manipulation.grasp_sampler import GraspCandidate, GraspRequest, ScoreWeights, grasp_score
+from ttp_drake.manipulation.hand_collision import pad_span_G
 from ttp_drake.scene import motions
 from ttp_drake.scene.dishes import WALL_M
 from ttp_drake.task.categories import category
@@ -30,12 +34,16 @@ ANGLES = tuple(k * math.pi / 4 for k in range(8))
 class Grasp:
     X_WG: RigidTransform  # the hand's TCP at the pinch
     q: np.ndarray  # arm joints at the pinch
-    q_pre: np.ndarray  # arm joints PRE_GRASP_M above it
+    q_pre: np.ndarray  # arm joints at the pre-grasp, PRE_GRASP_M back along the approach axis
     width_m: float  # how wide the hand opens for the approach
+    sampler: str = "pinch"  # which sampler proposed it
 
     @property
     def X_WPre(self) -> RigidTransform:
-        return RigidTransform(self.X_WG.rotation(), self.X_WG.translation() + [0, 0, PRE_GRASP_M])
+        """The pre-grasp: the grasp moved back along its approach axis (G's z), so the descent
+        to the grasp is straight along that axis (straight down for a top-down grasp)."""
+        R = self.X_WG.rotation()
+        return RigidTransform(R, self.X_WG.translation() - PRE_GRASP_M * R.matrix()[:, 2])
 
 
 def yaw_of(pose_W: Sequence[float]) -> float:
@@ -123,3 +131,32 @@ def select_grasps(model: motions.ArmModel, category_name: str, pose_W: Sequence[
         found.append(Grasp(X, q, q_pre, 0.08))
     found.sort(key=lambda g: float(np.linalg.norm(g.q_pre - np.asarray(q_seed))))
     return found[:top_k]
+
+
+class PinchSampler:
+    """The category pinches (`pinch_poses`) as a `GraspSampler`: they read the category and
+    the perceived pose, not the points. Each is across a wall by the category's model, so its
+    alignment is 1 and, top-down, so is its top-down-ness; the nearer the dish's centre, the
+    better (a tray's wall middles before its corners)."""
+
+    name = "pinch"
+
+    def __init__(self, weights: ScoreWeights | None = None):
+        self.weights = weights or ScoreWeights()
+
+    def sample(self, request: GraspRequest) -> list[GraspCandidate]:
+        c = np.asarray(request.pose_W[:3], float)
+        hx, hy, hz = category(request.category).half_extents_m
+        lo, hi = pad_span_G()
+        out = []
+        for X in pinch_poses(request.category, request.pose_W):
+            d = float(np.linalg.norm(X.translation() - c))
+            top_down = float(-X.rotation().matrix()[2, 2])
+            # how much of the pads (tips `hi` below the TCP, roots `-lo` above) the dish's height meets
+            z = X.translation()[2]
+            overlap = max(0.0, min(c[2] + hz, z - lo) - max(c[2] - hz, z - hi)) / (hi - lo)
+            out.append(GraspCandidate(X, self.name, 1.0, top_down, d, WALL_M,
+                                      grasp_score(1.0, top_down, d, max(hx, hy), self.weights, overlap),
+                                      overlap * (hi - lo)))
+        out.sort(key=lambda g: -g.score)
+        return out

@@ -56,6 +56,9 @@ class Detection:
     extents_m: np.ndarray  # measured: the footprint's smallest rectangle (long, short), height
     mean_W: np.ndarray  # mean of the points, for comparison
     reason: str = ""  # why the category is unknown
+    # The cluster's points: indices into the cloud it was detected in (the fused cloud of the
+    # same evaluation), so the grasp stage works on the very points this dish was seen as.
+    indices: np.ndarray | None = None
 
     @property
     def p_WO(self) -> np.ndarray:
@@ -159,7 +162,7 @@ def detect(cloud: Cloud, cfg: DetectorConfig = DetectorConfig(), areas: dict | N
                 name, reason = UNKNOWN_CATEGORY, f"{why}; its size is nearest a {near}"
                 pose, ext = estimate_pose(name, xyz, cl.support_z_m, in_rack)
         out.detections.append(Detection(name, pose, cl.area, len(cl.indices), median, ext,
-                                        xyz.mean(axis=0), reason))
+                                        xyz.mean(axis=0), reason, np.asarray(cl.indices)))
     # A stable order (by area, then x, then y) so that refs repeat from frame to frame.
     out.detections.sort(key=lambda d: (WORK_AREA_NAMES.index(d.area), round(d.pose_W[0], 3),
                                        round(d.pose_W[1], 3)))

@@ -1,0 +1,84 @@
+"""The grasp sampler interface: what perception gives the grasp stage, and what a sampler
+proposes from it.
+
+A `GraspSampler` turns a `GraspRequest` (the chosen dish's segmented points and perceived
+pose, the rest of the fused cloud, the dishwasher's measured joints) into hand poses at the
+dish, each with the measures the selector ranks by. It only proposes: reachability (IK) and
+collisions are the selector's (`grasp_selector.GraspSelector`), so an antipodal sampler, the
+category pinches or a learned grasp network drop in behind the same seam, as any planner
+does behind `task.policy.Policy`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+from pydrake.math import RigidTransform
+
+
+@dataclass(frozen=True)
+class GraspRequest:
+    """Everything a grasp on one perceived dish may be computed from.
+
+    `scene_xyz_W` is the whole fused cloud (`PointCloudFusion`'s ``cloud``, or its
+    ``point_cloud`` as (N, 3)), `dish_indices` the chosen dish's points in it (its
+    `Detection.indices`). `support_z_m` is the height of the surface the dish stands on
+    (points within `support_band_m` above it are the support, whose geometry the plant
+    holds). `dishwasher_q` is (door rad, top rack m, bottom rack m) as measured. `on_edge`:
+    the dish will be stood on edge where it goes (plates and trays into a rack), so the
+    grasp must be one the place turns (a rim, or a tray's short wall)."""
+
+    category: str
+    pose_W: np.ndarray  # (7,) xyz + wxyz, the category's box centre as perceived
+    scene_xyz_W: np.ndarray  # (N, 3)
+    dish_indices: np.ndarray  # (K,) into scene_xyz_W
+    dishwasher_q: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    support_z_m: float | None = None  # None: the pose's height less the category's half height
+    on_edge: bool = False
+
+    @property
+    def dish_xyz_W(self) -> np.ndarray:
+        return self.scene_xyz_W[self.dish_indices]
+
+
+@dataclass(frozen=True)
+class GraspCandidate:
+    """A proposed hand pose (TCP frame G: z approach, y closing) and what it was scored on."""
+
+    X_WG: RigidTransform
+    sampler: str
+    alignment: float  # 1: both contacts' normals along the closing axis; 0: across it
+    top_down: float  # cosine between the approach axis and straight down
+    com_distance_m: float  # from the contacts' middle to the dish's centre of mass
+    contact_width_m: float  # how far apart the two contacts are along the closing axis
+    score: float = 0.0
+    contact_length_m: float = 0.0  # the contacts' extent along the pads: what resists a turn
+
+
+@dataclass(frozen=True)
+class ScoreWeights:
+    """How a candidate's measures add up to its score (higher is better)."""
+
+    alignment: float = 1.0
+    top_down: float = 1.0
+    com: float = 0.5  # per dish radius of distance from the contacts to the centre of mass
+    contact: float = 0.5  # per pad length of contact along the pads
+
+
+def grasp_score(alignment: float, top_down: float, com_distance_m: float, dish_radius_m: float,
+                w: ScoreWeights = ScoreWeights(), contact_fraction: float = 0.0) -> float:
+    """Antipodal alignment, top-down-ness and the pads' contact up, distance to the centre of
+    mass down (the held dish's weight then turns it less in the fingers)."""
+    return (w.alignment * alignment + w.top_down * top_down - w.com * com_distance_m / dish_radius_m
+            + w.contact * contact_fraction)
+
+
+class GraspSampler(Protocol):
+    """Proposes grasps on the dish of a request, best first (by its own score)."""
+
+    name: str
+
+    def sample(self, request: GraspRequest) -> list[GraspCandidate]:
+        ...
