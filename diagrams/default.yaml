@@ -4,17 +4,17 @@
 default:
   dishes:
   - category: glass
-    X_WO: {translation: [0.00, 0.42, 0.519]}
+    X_WO: {translation: [0.20, -0.80, 0.519]}
   - category: cup
-    X_WO: {translation: [0.17, 0.40, 0.505]}
+    X_WO: {translation: [0.40, -0.82, 0.505]}
   - category: small_bowl
-    X_WO: {translation: [0.37, 0.42, 0.484]}
+    X_WO: {translation: [0.62, -0.82, 0.484]}
   - category: small_plate
-    X_WO: {translation: [0.55, 0.40, 0.46]}
+    X_WO: {translation: [0.82, -0.80, 0.46]}
   - category: big_bowl
-    X_WO: {translation: [0.05, 0.64, 0.50]}
+    X_WO: {translation: [0.28, -1.05, 0.50]}
   - category: big_plate
-    X_WO: {translation: [0.32, 0.66, 0.463]}
+    X_WO: {translation: [0.58, -1.06, 0.463]}
   random_dishes: {count: 0, seed: 0}
   dishwasher: {door_rad: 0.0, top_rack_m: 0.0, bottom_rack_m: 0.0}
   panda:
@@ -36,10 +36,10 @@ default:
     z_near: 0.1
     z_far: 3.0
     X_PB:
-      translation: [0.05, 0.55, 1.40]
-      rotation: !Rpy {deg: [-165.26, 0.0, -90.0]}
+      translation: [0.45, -0.62, 1.45]
+      rotation: !Rpy {deg: [-161.74, 0.0, -180.0]}
     background: {rgba: [0.9, 0.9, 0.95, 1.0]}
-  # camera1: above the sink, looking at the dishwasher's front and its pulled-out racks.
+  # camera1: front-left of the dishwasher (the side away from the robot), looking at its open door and pulled-out racks.
   - name: camera1
     width: 640
     height: 480
@@ -49,10 +49,10 @@ default:
     z_near: 0.1
     z_far: 3.0
     X_PB:
-      translation: [0.30, -0.80, 1.20]
-      rotation: !Rpy {deg: [-138.03, 0.0, -20.56]}
+      translation: [-0.35, 0.55, 1.30]
+      rotation: !Rpy {deg: [-136.76, 0.0, -123.85]}
     background: {rgba: [0.9, 0.9, 0.95, 1.0]}
-  # camera2: behind-left of the robot, an overview of counter, robot and dishwasher.
+  # camera2: behind the counter's far end: an overview of counter, robot and dishwasher.
   - name: camera2
     width: 640
     height: 480
@@ -62,7 +62,7 @@ default:
     z_near: 0.1
     z_far: 3.0
     X_PB:
-      translation: [-0.50, 0.90, 1.30]
-      rotation: !Rpy {deg: [-127.33, 0.0, -126.38]}
+      translation: [1.10, -1.75, 1.45]
+      rotation: !Rpy {deg: [-127.08, 0.0, 30.26]}
     background: {rgba: [0.9, 0.9, 0.95, 1.0]}
   hardware: false

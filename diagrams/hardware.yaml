@@ -21,8 +21,8 @@ default:
     z_near: 0.1
     z_far: 3.0
     X_PB:
-      translation: [0.05, 0.55, 1.40]
-      rotation: !Rpy {deg: [-165.26, 0.0, -90.0]}
+      translation: [0.45, -0.62, 1.45]
+      rotation: !Rpy {deg: [-161.74, 0.0, -180.0]}
     background: {rgba: [0.9, 0.9, 0.95, 1.0]}
   # camera1: right of the robot, looking at the dishwasher and its racks.
   - name: camera1
@@ -35,8 +35,8 @@ default:
     z_near: 0.1
     z_far: 3.0
     X_PB:
-      translation: [0.0, -0.55, 1.30]
-      rotation: !Rpy {deg: [-137.08, 0.0, -53.75]}
+      translation: [-0.35, 0.55, 1.30]
+      rotation: !Rpy {deg: [-136.76, 0.0, -123.85]}
     background: {rgba: [0.9, 0.9, 0.95, 1.0]}
   # camera2: behind-left of the robot, an overview of counter, robot and dishwasher.
   - name: camera2
@@ -49,8 +49,8 @@ default:
     z_near: 0.1
     z_far: 3.0
     X_PB:
-      translation: [-0.50, 0.90, 1.30]
-      rotation: !Rpy {deg: [-127.33, 0.0, -126.38]}
+      translation: [1.10, -1.75, 1.45]
+      rotation: !Rpy {deg: [-127.08, 0.0, 30.26]}
     background: {rgba: [0.9, 0.9, 0.95, 1.0]}
   hardware: true
   driver:

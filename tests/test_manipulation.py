@@ -6,10 +6,11 @@ import numpy as np
 import pytest
 from pydrake.math import RigidTransform, RotationMatrix
 
-from ttp_drake.closed_loop import rack_target_W, where_is
+from ttp_drake.closed_loop import where_is
 from ttp_drake.manipulation import clearance as C
 from ttp_drake.manipulation import grasps as G
 from ttp_drake.manipulation import primitives as P
+from ttp_drake.manipulation.actions import rack_target_W
 from ttp_drake.scene import motions
 from ttp_drake.scene.dishes import WALL_M
 from ttp_drake.task import layout
@@ -22,7 +23,7 @@ def _pose(xyz, yaw=0.0):
 
 def test_pinches_of_a_glass_are_top_down_across_its_wall():
     hx, hy, hz = category("glass").half_extents_m
-    pose = _pose([0.3, 0.5, layout.COUNTER_TOP_Z_M + hz])
+    pose = _pose([0.45, -0.85, layout.COUNTER_TOP_Z_M + hz])
     poses = G.pinch_poses("glass", pose)
     assert len(poses) == 8
     for X in poses:
@@ -37,7 +38,7 @@ def test_pinches_of_a_glass_are_top_down_across_its_wall():
 def test_pinches_of_a_cup_keep_clear_of_its_handle():
     hx, hy, hz = category("cup").half_extents_m
     yaw = math.pi / 2  # handle towards +y
-    pose = _pose([0.3, 0.5, layout.COUNTER_TOP_Z_M + hz], yaw)
+    pose = _pose([0.45, -0.85, layout.COUNTER_TOP_Z_M + hz], yaw)
     axis = pose[:2] + (-hx + hy) * np.array([0.0, 1.0])
     for X in G.pinch_poses("cup", pose):
         d = X.translation()[:2] - axis
@@ -46,15 +47,15 @@ def test_pinches_of_a_cup_keep_clear_of_its_handle():
 
 
 def test_fingers_clear_rejects_a_pinch_whose_finger_lands_in_a_neighbour():
-    X = RigidTransform(G.hand_down(np.array([0.0, 1.0, 0.0])), [0.3, 0.5, 0.5])
-    neighbour = (np.array([0.3, 0.5 + G.FINGER_REACH_M, 0.48]), np.array([0.05, 0.05, 0.05]))
-    far = (np.array([0.8, 0.5, 0.48]), np.array([0.05, 0.05, 0.05]))
+    X = RigidTransform(G.hand_down(np.array([0.0, 1.0, 0.0])), [0.45, -0.85, 0.5])
+    neighbour = (np.array([0.45, -0.85 + G.FINGER_REACH_M, 0.48]), np.array([0.05, 0.05, 0.05]))
+    far = (np.array([0.95, -0.85, 0.48]), np.array([0.05, 0.05, 0.05]))
     assert not G.fingers_clear(X, [neighbour])
     assert G.fingers_clear(X, [far])
 
 
 def test_a_cup_is_set_down_with_its_handle_along_the_rack_x():
-    pose = _pose([0.3, 0.5, 0.5], math.radians(100))
+    pose = _pose([0.45, -0.85, 0.5], math.radians(100))
     X = G.pinch_poses("cup", pose)[0]
     target = layout.dish_in_rack_pose_W(layout.candidates("top", "cup")[0], True)
     X_WO = P.place_X_WO("cup", pose, X, target)
@@ -67,7 +68,7 @@ def test_a_cup_is_set_down_with_its_handle_along_the_rack_x():
 @pytest.mark.parametrize("cat", ["small_plate", "big_plate", "tray"])
 def test_an_on_edge_dish_turns_so_the_pinch_ends_on_top(cat):
     hz = category(cat).half_extents_m[2]
-    pose = _pose([0.3, 0.5, layout.COUNTER_TOP_Z_M + hz])
+    pose = _pose([0.45, -0.85, layout.COUNTER_TOP_Z_M + hz])
     cand = layout.candidates("top", cat)[0]
     target = layout.dish_in_rack_pose_W(cand, True)
     poses = G.pinch_poses(cat, pose)
@@ -102,7 +103,7 @@ def test_the_hand_under_the_tubs_top_edge_is_not_clear():
 def test_selected_grasps_put_the_hand_on_the_pinch():
     m = motions.arm_model()
     hz = category("big_bowl").half_extents_m[2]
-    pose = _pose([0.05, 0.64, layout.COUNTER_TOP_Z_M + hz])
+    pose = _pose([0.28, -1.05, layout.COUNTER_TOP_Z_M + hz])
     q0 = np.array(motions.panda.HOME_Q)
     found = G.select_grasps(m, "big_bowl", pose, q0)
     assert 1 <= len(found) <= 5
@@ -116,7 +117,7 @@ def test_selected_grasps_put_the_hand_on_the_pinch():
 def test_pick_and_place_plan_ends_open_above_the_target():
     m = motions.arm_model()
     hz = category("cup").half_extents_m[2]
-    pose = _pose([0.17, 0.40, layout.COUNTER_TOP_Z_M + hz])
+    pose = _pose([0.40, -0.82, layout.COUNTER_TOP_Z_M + hz])
     q0 = np.array(motions.panda.HOME_Q)
     cand = layout.candidates("top", "cup")[3]
     target = rack_target_W("top", cand, layout.rack("top").travel_m)
@@ -144,7 +145,7 @@ def test_rack_targets_follow_the_measured_slide():
 def test_where_a_dish_is():
     c = layout.dish_in_rack_pose_W(layout.candidates("top", "glass")[0], True)
     assert where_is(c[:3]) == "top"
-    assert where_is(np.array([0.3, 0.5, layout.COUNTER_TOP_Z_M + 0.05])) == "counter"
+    assert where_is(np.array([0.45, -0.85, layout.COUNTER_TOP_Z_M + 0.05])) == "counter"
     assert where_is(np.array([*layout.SINK.center, layout.COUNTER_TOP_Z_M - 0.15])) == "sink"
     assert where_is(np.array([0.3, 1.6, 0.02])) == "floor"
 

@@ -20,7 +20,7 @@ def test_default_scenario():
         p = d.X_WO.GetDeterministicValue().translation()
         c = layout.COUNTER
         assert c.x_min < p[0] < c.x_max and c.y_min < p[1] < c.y_max
-        assert p[0] ** 2 + p[1] ** 2 < 0.8**2, "within the Panda's reach"
+        assert layout.spawn_reachable(p[0], p[1]), "where the reach audit says the arm picks"
 
 
 def _write(tmp_path, body: str):

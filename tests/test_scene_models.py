@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from pydrake.math import RigidTransform, RollPitchYaw
+from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import DiscreteContactApproximation, MultibodyPlant
 
@@ -84,11 +84,11 @@ def test_panda_kinematics_match_franka():
     m = arm_model()
     # q = 0: the flange 0.088 forward and 0.333 + 0.316 + 0.384 - 0.107 up from the base.
     X = tcp_pose(m, np.zeros(7))
-    base = np.array(layout.ROBOT_BASE_XYZ_M)
-    assert np.allclose(X.translation() - base, [0.088, 0, 0.926 - panda.TCP_M], atol=1e-6)
+    X_WB = RigidTransform(RotationMatrix.MakeZRotation(layout.ROBOT_BASE_YAW_RAD), layout.ROBOT_BASE_XYZ_M)
+    assert np.allclose(X_WB.inverse() @ X.translation(), [0.088, 0, 0.926 - panda.TCP_M], atol=1e-6)
     # The home pose puts the TCP 0.307 m forward, pointing straight down.
     X = tcp_pose(m, panda.HOME_Q)
-    assert np.allclose(X.translation() - base, [0.30689, 0, 0.48688], atol=1e-4)
+    assert np.allclose(X_WB.inverse() @ X.translation(), [0.30689, 0, 0.48688], atol=1e-4)
     assert X.rotation().matrix()[:, 2] @ [0, 0, -1] == pytest.approx(1.0, abs=1e-6)
 
 

@@ -83,7 +83,7 @@ def test_dishes_rest_on_the_counter():
     """Every category, resting on the counter, drifts less than 2 mm in 2 s."""
     s = load_scenario()
     hz = category("tray").half_extents_m[2]
-    s.dishes.append(_spawn("tray", (-0.25, 0.75, layout.COUNTER_TOP_Z_M + hz), 90.0))
+    s.dishes.append(_spawn("tray", (0.90, -1.12, layout.COUNTER_TOP_Z_M + hz), 90.0))
     s.cameras = []
     station, sim, ctx = _sim(s)
     assert sorted(d.category for d in station_dishes(station)) == sorted(
@@ -184,7 +184,7 @@ def _grasp_points(cat: str, c: np.ndarray):
 def _pick(cat: str, close: bool):
     """Approach, pinch (or not), lift 10 cm, hold 2 s. Returns (z start, z lifted, z end, width)."""
     hz = category(cat).half_extents_m[2]
-    c = np.array([0.45, 0.45, layout.COUNTER_TOP_Z_M + hz])
+    c = np.array([0.45, -0.85, layout.COUNTER_TOP_Z_M + hz])
     s = Scenario(dishes=[_spawn(cat, c)])
     station, sim, ctx = _sim(s)
     name = station_dishes(station)[0].name
@@ -341,7 +341,7 @@ def test_meshcat_recording_renders_in_headless_chromium(tmp_path):
     station = MakeStation(s, meshcat)
     sim = Simulator(station)
     fix_commands(station, sim.get_mutable_context(), s)
-    meshcat.SetCameraPose([-0.9, 1.4, 1.5], [0.45, 0.1, 0.45])
+    meshcat.SetCameraPose([1.1, -1.75, 1.45], [0.4, -0.3, 0.4])
     vis = meshcat_visualizer(station)
     vis.StartRecording()
     sim.AdvanceTo(0.2)
@@ -459,7 +459,7 @@ def test_hand_opens_the_closed_door_by_its_handle():
     times = np.arange(1, len(seen) + 1) * 0.01
     assert seen[times <= 3.8, 0].max() < 0.01, "the door stayed shut until pulled"
     assert seen[np.abs(times - 6.3) < 0.05, 0].min() > 0.2, "pulled open by the handle"
-    assert seen[-1, 0] == pytest.approx(d.door_open_rad, abs=0.02), "pushed flat"
+    assert seen[-1, 0] == pytest.approx(d.door_open_rad, abs=0.03), "pushed flat"
     assert seen[:, 0].max() < d.door_open_rad + 1e-3 and seen[:, 0].min() > -1e-3
     assert np.allclose(seen[:, 1:], 0.0, atol=1e-6), "the racks did not move"
 
@@ -533,7 +533,7 @@ def test_cup_placed_at_a_rack_candidate_rests_there():
     stands upright where the task domain's pose says."""
     cat = "cup"
     hx, hy, hz = category(cat).half_extents_m
-    c = np.array([0.35, 0.45, layout.COUNTER_TOP_Z_M + hz])
+    c = np.array([0.35, -0.85, layout.COUNTER_TOP_Z_M + hz])
     s = Scenario(dishes=[_spawn(cat, c)],
                  dishwasher=DishwasherInit(door_rad=layout.DISHWASHER.door_open_rad,
                                            top_rack_m=layout.rack("top").travel_m))

@@ -20,6 +20,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "ttp_drake.commands.learning",
     "ttp_drake.commands.station",
     "ttp_drake.commands.perception",
+    "ttp_drake.commands.reach",
     "ttp_drake.bench",
 )
 

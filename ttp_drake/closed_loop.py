@@ -17,6 +17,7 @@ hardware station, which has none, reports the steps only).
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -24,9 +25,15 @@ import numpy as np
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
-from ttp_drake.manipulation import grasps as G
 from ttp_drake.manipulation import primitives as P
-from ttp_drake.perception.observation import Perceived, state_from_observation
+from ttp_drake.manipulation.actions import plan_action, rack_target_W
+from ttp_drake.perception.observation import (
+    MASK_RADIUS_M,
+    DishMask,
+    Perceived,
+    state_from_observation,
+    without_masked,
+)
 from ttp_drake.planning import add_planner
 from ttp_drake.scenario import Scenario
 from ttp_drake.scene import motions
@@ -35,12 +42,10 @@ from ttp_drake.systems.perception import PerceptionSystems
 from ttp_drake.systems.pick_place_controller import PickPlaceController, Plan
 from ttp_drake.systems.ttp_planner import TtpPlanner
 from ttp_drake.task import layout
-from ttp_drake.task.categories import category
 from ttp_drake.task.policy import Policy, Prompt
 from ttp_drake.task.state import Action, InfeasibleAction
 
 SETTLE_S = 0.5  # simulated after each primitive, before the cameras look again
-MAX_MISSES = 3  # the planner decides again after a missed grasp; this many misses in a row end it
 
 
 @dataclass
@@ -88,70 +93,17 @@ class EpisodeReport:
     failure: str | None = None
     complete: bool = False  # the perceived state is done: every dish loaded or in the sink, closed
     where: dict[str, str] = field(default_factory=dict)  # dish -> counter|top|bottom|sink|floor|hand
+    left: list[tuple] = field(default_factory=list)  # (category, xy, why) of masked dishes
     sim_time_s: float = 0.0
+    wall_s: float = 0.0
 
     def summary(self) -> dict:
         counts: dict[str, int] = {}
         for w in self.where.values():
             counts[w] = counts.get(w, 0) + 1
         return {"actions_executed": sum(s.ok for s in self.steps), "complete": self.complete,
-                "failure": self.failure, "dishes_where": counts, "sim_time_s": self.sim_time_s}
-
-
-def obstacles(perceived: Perceived, ref: int) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Boxes (centre, half-extents) of the other perceived counter dishes, for the fingers."""
-    out = []
-    for od in perceived.observation.dishes:
-        if od.ref != ref and od.on_counter:
-            hx, hy, hz = category(od.category).half_extents_m
-            r = max(hx, hy)
-            out.append((np.asarray(od.pose_W[:3]), np.array([r, r, hz])))
-    return out
-
-
-def rack_target_W(rack_name: str, cand: layout.Candidate, out_m: float) -> np.ndarray:
-    """The candidate's pose with the rack `out_m` out (as measured, not as commanded)."""
-    pose = layout.dish_in_rack_pose_W(cand, True)
-    pose[0] += layout.rack(rack_name).travel_m - out_m
-    return pose
-
-
-def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q_now: np.ndarray,
-                dishwasher_q: np.ndarray, t0_s: float, skip_grasps: int = 0
-                ) -> tuple[str, list[motions.Waypoint]]:
-    """The primitive (its name and joint plan) that carries out `action`; CannotExecute if none.
-    `skip_grasps`: how many of the best grasps of this dish already missed (tried last)."""
-    door, top, bottom = (float(v) for v in dishwasher_q[:3])
-    if action.kind == "toggle":
-        if action.target == "door":
-            if door < 0.5 * layout.DISHWASHER.door_open_rad:
-                return "open door", P.open_door(model, q_now, t0_s)
-            return "close door", P.close_door(model, q_now, t0_s)
-        out = {"top": top, "bottom": bottom}[action.target]
-        goal = 0.0 if out > 0.5 * layout.rack(action.target).travel_m else P.RACK_PULL_M
-        verb = "push in" if goal == 0.0 else "pull out"
-        return f"{verb} the {action.target} rack", P.move_rack(model, q_now, t0_s, action.target, out, goal)
-    od = next(o for o in perceived.observation.dishes if o.ref == int(action.target))
-    cands = G.select_grasps(model, od.category, od.pose_W, q_now, obstacles(perceived, od.ref), top_k=8)
-    k = skip_grasps % len(cands) if cands else 0
-    cands = cands[k:] + cands[:k]
-    if not cands:
-        raise P.CannotExecute(f"no reachable, collision-free pinch of the {od.category} at "
-                              f"{np.round(od.pose_W[:3], 3).tolist()}")
-    why: list[str] = []
-    for g in cands:
-        try:
-            if action.kind == "sink":
-                return (f"{od.category} to the sink",
-                        P.pick_and_drop_in_sink(model, q_now, t0_s, g, od.category, od.pose_W))
-            cand = layout.candidates(action.rack, od.category)[action.candidate]
-            target = rack_target_W(action.rack, cand, {"top": top, "bottom": bottom}[action.rack])
-            return (f"{od.category} to the {action.rack} rack",
-                    P.pick_and_place(model, q_now, t0_s, g, od.category, od.pose_W, target))
-        except P.CannotExecute as e:
-            if str(e) not in why:
-                why.append(str(e))
-    raise P.CannotExecute(f"none of {len(cands)} grasps works: " + "; ".join(why))
+                "failure": self.failure, "dishes_where": counts, "sim_time_s": self.sim_time_s,
+                "dishes_left": [{"category": c, "xy_m": list(xy), "why": w} for c, xy, w in self.left]}
 
 
 def where_is(p_W: np.ndarray) -> str:
@@ -229,49 +181,100 @@ def _dish_at(parts: ClosedLoopDiagram, ctx, perceived: Perceived, a: Action) -> 
                key=lambda n: float(np.linalg.norm(truth[n].translation() - od.pose_W[:3])))
 
 
-def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int = 40,
-                settle_s: float = SETTLE_S, on_step: Callable[[StepReport], None] | None = None
-                ) -> EpisodeReport:
-    """Decide, plan, execute until the perceived episode is complete or a step fails."""
+MAX_GRASP_ATTEMPTS = 3  # a dish still seen where it was after this many picks is left out
+MAX_TOGGLE_ATTEMPTS = 3  # a door or rack that did not move after this many tries ends the episode
+DOOR_TOLERANCE_RAD = 0.15
+PLACE_SEEN_M = 0.06  # a placed dish must be seen this close to its candidate
+
+
+def _measured_toggle_ok(a: Action, dw: np.ndarray, was_open: bool) -> str:
+    """'' when the door or rack is where the toggle was for (the dishwasher's measured joints),
+    else why not."""
+    if a.target == "door":
+        goal = 0.0 if was_open else layout.DISHWASHER.door_open_rad
+        if abs(float(dw[0]) - goal) <= DOOR_TOLERANCE_RAD:
+            return ""
+        return f"the door is at {np.degrees(float(dw[0])):.0f} deg, not {np.degrees(goal):.0f} deg"
+    i = 1 if a.target == "top" else 2
+    goal = 0.0 if was_open else P.RACK_PULL_M
+    if abs(float(dw[i]) - goal) <= SLIDE_TOLERANCE_M:
+        return ""
+    return f"the {a.target} rack is {float(dw[i]):.2f} m out, not {goal:.2f} m"
+
+
+def _seen_near(perceived: Perceived, category_name: str, p_W, radius_m: float, on_counter: bool) -> bool:
+    return any(od.category == category_name and od.on_counter == on_counter
+               and float(np.linalg.norm(np.asarray(od.pose_W[:2]) - np.asarray(p_W[:2]))) <= radius_m
+               for od in perceived.observation.dishes)
+
+
+def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int = 60,
+                settle_s: float = SETTLE_S, on_step: Callable[[StepReport], None] | None = None,
+                wall_budget_s: float = 900.0, sim_budget_s: float = 900.0) -> EpisodeReport:
+    """Decide, plan, execute, check, until the perceived episode is complete, or a budget
+    (steps, wall or simulated time) runs out, or the door or a rack cannot be moved.
+
+    Every step is checked from what a robot measures: a toggle by the dishwasher's joints, a
+    pick by the cameras (the dish no longer seen where it was on the counter), a placement by
+    the cameras (the dish seen at its candidate in the rack). A missed pick is retried up to
+    MAX_GRASP_ATTEMPTS times (its best grasps tried last); a dish the arm cannot move is masked
+    for the planner, which goes on with the others. The plant's ground truth is read only for
+    the report."""
     d = parts.diagram
     ctx = simulator.get_mutable_context()
     ctrl_ctx = parts.controller.GetMyMutableContextFromRoot(ctx)
     model = motions.arm_model()
     report = EpisodeReport()
-    misses: dict[tuple, int] = {}  # perceived dish (category, where) -> grasps that missed it
+    attempts: dict[tuple, int] = {}  # perceived dish or toggle -> failed tries so far
+    masks: list[DishMask] = []
+    wall0 = time.monotonic()
+    d.GetInputPort("masked_dishes").FixValue(ctx, masks)
     simulator.AdvanceTo(ctx.get_time() + settle_s)
-    for t in range(max_steps):
+
+    def look(t: int) -> Perceived:
         d.GetInputPort("timestep").FixValue(ctx, [t])
-        perceived = d.GetOutputPort("observation").Eval(ctx)
+        d.GetInputPort("masked_dishes").FixValue(ctx, list(masks))
+        return without_masked(d.GetOutputPort("observation").Eval(ctx), masks)
+
+    for t in range(max_steps):
+        if time.monotonic() - wall0 > wall_budget_s or ctx.get_time() > sim_budget_s:
+            report.failure = (f"out of time ({time.monotonic() - wall0:.0f} s wall, "
+                              f"{ctx.get_time():.0f} s sim)")
+            break
+        perceived = look(t)
         if state_from_observation(perceived).is_done():
             report.complete = True
             break
-        decision = d.GetOutputPort("decision").Eval(ctx)
-        a = decision.action
+        a = d.GetOutputPort("decision").Eval(ctx).action
         try:
             state_from_observation(perceived).check(a)
         except InfeasibleAction as e:
             report.failure = f"step {t}: {a}: infeasible in the perceived state: {e}"
             break
+        key = _dish_key(perceived, a) or (a.kind, str(a.target))
+        od = None if a.kind == "toggle" else next(
+            o for o in perceived.observation.dishes if o.ref == int(a.target))
         q = d.GetOutputPort("panda.position_measured").Eval(ctx)
-        dw = d.GetOutputPort("dishwasher.state").Eval(ctx)
+        dw = np.array(d.GetOutputPort("dishwasher.state").Eval(ctx), float)
         try:
-            name, waypoints = plan_action(model, a, perceived, q, dw, ctx.get_time(),
-                                          misses.get(_dish_key(perceived, a), 0))
+            name, waypoints = plan_action(model, a, perceived, q, dw, ctx.get_time(), attempts.get(key, 0))
         except P.CannotExecute as e:
             step = StepReport(t, str(a), "-", ctx.get_time(), ok=False, reason=str(e))
             report.steps.append(step)
-            report.failure = f"step {t}: {a}: cannot execute: {e}"
             if on_step:
                 on_step(step)
-            break
+            if od is None:
+                report.failure = f"step {t}: {a}: cannot execute: {e}"
+                break
+            masks.append(DishMask(od.category, tuple(float(v) for v in od.pose_W[:2]), str(e)))
+            continue
         moved = _dish_at(parts, ctx, perceived, a)
-        before = where_is(dish_poses(parts.station, ctx)[moved].translation()) if moved else ""
         target = None
         if a.kind == "place":
-            cat = next(o.category for o in perceived.observation.dishes if o.ref == int(a.target))
-            target = rack_target_W(a.rack, layout.candidates(a.rack, cat)[a.candidate],
+            target = rack_target_W(a.rack, layout.candidates(a.rack, od.category)[a.candidate],
                                    float(dw[1 if a.rack == "top" else 2]))
+        was_open = (perceived.observation.door_open if a.target == "door"
+                    else perceived.observation.rack_out.get(str(a.target), False))
         parts.controller.set_plan(ctrl_ctx, Plan(waypoints, name))
         simulator.AdvanceTo(waypoints[-1].t_s + settle_s)
         if a.kind == "toggle" and not has_ground_truth(parts.station):
@@ -279,31 +282,48 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         elif a.kind == "toggle" and a.target in layout.RACKS:
             name = _finish_slide(parts, simulator, model, a.target, name, settle_s)
         step = StepReport(t, str(a), name, ctx.get_time())
-        if moved is not None:
+        # The check, from what is measured.
+        if a.kind == "toggle":
+            dw_after = np.array(d.GetOutputPort("dishwasher.state").Eval(ctx), float)
+            why = _measured_toggle_ok(a, dw_after, was_open)
+        else:
+            after = look(t)
+            if _seen_near(after, od.category, od.pose_W, MASK_RADIUS_M, on_counter=True):
+                why = f"the {od.category} is still seen where it was: the grasp missed"
+            elif target is not None and not _seen_near(after, od.category, target, PLACE_SEEN_M,
+                                                       on_counter=False):
+                why = f"the {od.category} is not seen at its place in the {a.rack} rack"
+            else:
+                why = ""
+        if why:
+            step.ok, step.reason = False, why
+            attempts[key] = attempts.get(key, 0) + 1
+        if moved is not None:  # the truth, for the report only
             p = dish_poses(parts.station, ctx)[moved].translation()
             step.dish, step.ended_in = moved, where_is(p)
             if target is not None:
                 step.error_m = float(np.linalg.norm(p - target[:3]))
-            if step.ended_in == before:
-                step.ok, step.reason = False, f"the {step.dish} is still on the {before}: the grasp missed"
-                key = _dish_key(perceived, a)
-                misses[key] = misses.get(key, 0) + 1
         report.steps.append(step)
         if on_step:
             on_step(step)
-        if len(report.steps) >= MAX_MISSES and not any(s.ok for s in report.steps[-MAX_MISSES:]):
-            report.failure = f"step {t}: {a}: {MAX_MISSES} attempts in a row failed ({step.reason})"
+        if why and od is None and attempts[key] >= MAX_TOGGLE_ATTEMPTS:
+            report.failure = f"step {t}: {a}: {attempts[key]} tries failed ({why})"
             break
+        if why and od is not None and "still seen" in why and attempts[key] >= MAX_GRASP_ATTEMPTS:
+            masks.append(DishMask(od.category, tuple(float(v) for v in od.pose_W[:2]),
+                                  f"{attempts[key]} grasps missed"))
     else:
         report.failure = f"out of steps ({max_steps})"
+    report.left = [(m.category, m.xy_m, m.reason) for m in masks]
     if has_ground_truth(parts.station):
         truth = dish_poses(parts.station, ctx)
         report.where = {d.name: where_is(truth[d.name].translation()) for d in station_dishes(parts.station)}
     report.sim_time_s = ctx.get_time()
+    report.wall_s = time.monotonic() - wall0
     return report
 
 
-def run_closed_loop(scenario: Scenario, policy: Policy, prompt: Prompt, max_steps: int = 40,
+def run_closed_loop(scenario: Scenario, policy: Policy, prompt: Prompt, max_steps: int = 60,
                     progress: bool = True, meshcat=None) -> EpisodeReport:
     """Build the closed-loop diagram for a scenario and run one episode; with `progress`, a
     line per step as the arm finishes it."""

@@ -170,12 +170,16 @@ def place_approach(X_place: RigidTransform, X_GO: RigidTransform, category_name:
                         "dishwasher's tub")
 
 
+def sink_drop_pose(pose_W, X_WG: RigidTransform) -> RigidTransform:
+    """Where the hand lets go of a dish pinched at X_WG (perceived at `pose_W`) over the sink."""
+    X_WO = _X_WO(pose_W)
+    return RigidTransform(X_WO.rotation(), np.asarray(layout.SINK_DROP_XYZ_M)) @ X_WO.inverse() @ X_WG
+
+
 def pick_and_drop_in_sink(model, q_start, t0_s: float, grasp: Grasp, category_name: str, pose_W
                           ) -> list[motions.Waypoint]:
     """Pick the dish and let it go above the sink."""
-    X_WO = _X_WO(pose_W)
-    X_OG = X_WO.inverse() @ grasp.X_WG
-    X_drop = RigidTransform(X_WO.rotation(), np.asarray(layout.SINK_DROP_XYZ_M)) @ X_OG
+    X_drop = sink_drop_pose(pose_W, grasp.X_WG)
     X_lift = RigidTransform(grasp.X_WG.rotation(), grasp.X_WG.translation() + [0, 0, 0.2])
     plan = _pick(model, q_start, t0_s, grasp, X_lift)
     t = plan[-1].t_s
@@ -195,32 +199,43 @@ def rack_bar_W(rack_name: str, out_m: float) -> np.ndarray:
 _RACK_PITCH_DEG = {"top": 0.0, "bottom": 15.0}  # the bottom rack's bar is low: reach down to it
 
 
+HANDLE_REACHES_M = (0.10, 0.06, 0.04)  # how far in front of a rack's handle the hand comes from
+
+
+def rack_handle_poses(rack_name: str, out_m: float, pulling: bool, reach_m: float = 0.10
+                      ) -> tuple[RigidTransform, RigidTransform]:
+    """The hand at a rack's handle bar (`out_m` out): gripping it to pull, or the closed
+    fingertips against it to push; and `reach_m` back along the approach, where it comes from."""
+    R = RotationMatrix.MakeYRotation(math.radians(_RACK_PITCH_DEG[rack_name])) @ R_WG_FORWARD_BAR \
+        @ RotationMatrix.MakeZRotation(math.pi)
+    approach = R.matrix()[:, 2]
+    grip = rack_bar_W(rack_name, out_m) + (0.015 if pulling else -(HANDLE_BAR_M / 2 + 0.012)) * approach
+    return RigidTransform(R, grip), RigidTransform(R, grip - reach_m * approach)
+
+
 def move_rack(model, q_start, t0_s: float, rack_name: str, out_now_m: float, out_goal_m: float
               ) -> list[motions.Waypoint]:
     """Slide a rack from `out_now_m` to `out_goal_m` (0: pushed in) by its handle bar. Out:
     grip the bar (fingers closing across it) and pull, let go, back off. In: the closed
     fingertips push the bar straight in, 1 cm past the goal (the joint's limit stops a rack
     pushed fully in), then back off."""
-    R = RotationMatrix.MakeYRotation(math.radians(_RACK_PITCH_DEG[rack_name])) @ R_WG_FORWARD_BAR \
-        @ RotationMatrix.MakeZRotation(math.pi)
-    approach = R.matrix()[:, 2]
-    bar = rack_bar_W(rack_name, out_now_m)
     pulling = out_goal_m > out_now_m
-    grip = bar + (0.015 if pulling else -(HANDLE_BAR_M / 2 + 0.012)) * approach
-    X_grip = RigidTransform(R, grip)
+    X_grip, _ = rack_handle_poses(rack_name, out_now_m, pulling)
+    R, grip = X_grip.rotation(), X_grip.translation()
+    approach = R.matrix()[:, 2]
     X_goal = RigidTransform(R, grip - [out_goal_m - out_now_m - (0.0 if pulling else 0.01), 0, 0])
     width = BAR_OPEN_M if pulling else 0.0
     t = t0_s
     # Seeded from the home posture, not from wherever the arm is: from there the whole slide
     # stays on one branch of the arm's IK (near the base, other branches run out of reach).
     # A handle close to the base (a rack already part out) leaves less room to come in from.
-    for reach_m in (0.10, 0.06, 0.04):
+    for reach_m in HANDLE_REACHES_M:
         X_pre = RigidTransform(R, grip - reach_m * approach)
         try:
             qa = _ik(model, X_pre, panda.HOME_Q, f"{rack_name} rack handle")
             break
         except CannotExecute:
-            if reach_m == 0.04:
+            if reach_m == HANDLE_REACHES_M[-1]:
                 raise
     t += _move_s(q_start, qa)
     plan = [W(t0_s, np.asarray(q_start, float), width), W(t, qa, width)]
@@ -258,14 +273,28 @@ def X_WDoor(theta_rad: float) -> RigidTransform:
     return RigidTransform(RotationMatrix.MakeYRotation(-theta_rad), [d.front_x_m, 0, d.hinge_z_m])
 
 
-def open_door(model, q_start, t0_s: float, pull_rad: float = 0.3) -> list[motions.Waypoint]:
+DOOR_PULL_RAD = 0.3  # pulled by the handle this far open, then pushed down from above
+
+
+def _door_handle_X_DG() -> RigidTransform:
+    """The hand pinching the door's handle bar, in the door's hinge frame."""
+    d = layout.DISHWASHER
+    p_D_bar = np.array([-d.door_thickness_m - HANDLE_GAP_M, 0, d.door_length_m - 0.06])
+    return X_WDoor(0).inverse() @ RigidTransform(R_WG_FORWARD_BAR, (X_WDoor(0) @ p_D_bar) + [0.015, 0, 0])
+
+
+def door_handle_pose(theta_rad: float) -> RigidTransform:
+    """The hand pinching the door's handle with the door `theta_rad` open."""
+    return X_WDoor(theta_rad) @ _door_handle_X_DG()
+
+
+def open_door(model, q_start, t0_s: float, pull_rad: float = DOOR_PULL_RAD) -> list[motions.Waypoint]:
     """Pinch the door's handle bar and pull the door `pull_rad` open along its arc, let go,
     reach over its top edge and push its inner face down along the arc until the hinge's
     limit stops it (lying flat)."""
     d = layout.DISHWASHER
     R_fwd, R_down = R_WG_FORWARD_BAR, motions.R_WG_DOWN_X
-    p_D_bar = np.array([-d.door_thickness_m - HANDLE_GAP_M, 0, d.door_length_m - 0.06])
-    X_DG = X_WDoor(0).inverse() @ RigidTransform(R_fwd, (X_WDoor(0) @ p_D_bar) + [0.015, 0, 0])
+    X_DG = _door_handle_X_DG()
 
     def on_inner_face(theta, s_m=0.45, depth_m=0.01):  # the TCP, fingertips on the face
         u = np.array([-np.sin(theta), 0, np.cos(theta)])

@@ -93,6 +93,36 @@ def observation_from_detections(detections: list[Detection], dishwasher: Dishwas
     return Perceived(obs, used, cands, left)
 
 
+MASK_RADIUS_M = 0.04  # a masked dish is the perceived counter dish of its category this close
+
+
+@dataclass(frozen=True)
+class DishMask:
+    """A counter dish the arm could not move, by what perception sees of it (perception
+    renumbers dishes at every look): its category and where it stands."""
+
+    category: str
+    xy_m: tuple[float, float]
+    reason: str = ""
+
+    def matches(self, od: ObservedDish) -> bool:
+        return (od.on_counter and od.category == self.category
+                and float(np.hypot(*(np.asarray(od.pose_W[:2]) - self.xy_m))) <= MASK_RADIUS_M)
+
+
+def without_masked(p: Perceived, masks: list[DishMask]) -> Perceived:
+    """The observation less the masked counter dishes: the planner plans the others, as the
+    original sessions' `feasiblePick` hides a dish the robot cannot pick."""
+    if not masks:
+        return p
+    keep = [i for i, od in enumerate(p.observation.dishes) if not any(m.matches(od) for m in masks)]
+    obs = Observation([p.observation.dishes[i] for i in keep], p.observation.door_open,
+                      dict(p.observation.rack_out))
+    refs = {p.observation.dishes[i].ref for i in keep}
+    return Perceived(obs, [p.detections[i] for i in keep],
+                     {r: c for r, c in p.candidates.items() if r in refs}, list(p.left_out))
+
+
 def state_from_observation(p: Perceived) -> State:
     """A task-domain state with the observed dishes (ids = refs), for the placement rules."""
     dishes = []

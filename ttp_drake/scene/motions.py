@@ -29,6 +29,22 @@ RESTARTS = (_H, _H + [0, 0.4, 0, 0.8, 0, -0.4, 0], _H + [0, -0.3, 0, -0.5, 0, 0.
             _H + [0, 0.6, 0, 1.4, 0, 0.4, 0])
 
 
+def facing(postures, p_W) -> list[np.ndarray]:
+    """The postures with joint 1 turned so the arm faces the point p_W (the base's yaw from
+    the layout)."""
+    from ttp_drake.task import layout
+
+    bx, by, _ = layout.ROBOT_BASE_XYZ_M
+    azimuth = np.arctan2(p_W[1] - by, p_W[0] - bx) - layout.ROBOT_BASE_YAW_RAD
+    out = []
+    for q in postures:
+        q = np.array(q, float)
+        q1 = np.remainder(azimuth + np.pi, 2 * np.pi) - np.pi
+        q[0] = float(np.clip(q1, panda.Q_MIN[0], panda.Q_MAX[0]))
+        out.append(q)
+    return out
+
+
 class IkFailed(RuntimeError):
     pass
 
@@ -76,8 +92,9 @@ def solve_ik(model: ArmModel, X_WG: RigidTransform, q_seed, pos_tol_m: float = 1
         prog.AddBoundingBoxConstraint(0.04, 0.04, q_var[i])
         seed[i] = 0.04
     # The solver is local: if the seed fails, try again from the home pose and from a few
-    # postures around it (still preferring joints near the seed through the cost).
-    for start in (seed[arm_idx], *RESTARTS):
+    # postures around it, each also turned (joint 1) to face the target (still preferring
+    # joints near the seed through the cost).
+    for start in (seed[arm_idx], *RESTARTS, *facing(RESTARTS, X_WG.translation())):
         guess = seed.copy()
         guess[arm_idx] = start
         prog.SetInitialGuess(q_var, guess)

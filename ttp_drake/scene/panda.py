@@ -222,7 +222,8 @@ def add_panda(plant):
     (arm,) = parser.AddModels(str(model_path("panda/panda_arm.sdf")))
     (hand,) = parser.AddModels(str(model_path("panda/panda_hand.sdf")))
     plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("panda_link0", arm),
-                     RigidTransform(list(layout.ROBOT_BASE_XYZ_M)))
+                     RigidTransform(RotationMatrix.MakeZRotation(layout.ROBOT_BASE_YAW_RAD),
+                                    list(layout.ROBOT_BASE_XYZ_M)))
     plant.WeldFrames(plant.GetFrameByName("panda_link8", arm),
                      plant.GetFrameByName("panda_hand", hand),
                      RigidTransform(RotationMatrix.MakeZRotation(HAND_YAW_RAD)))

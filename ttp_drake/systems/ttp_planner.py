@@ -5,7 +5,7 @@ from __future__ import annotations
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 
-from ttp_drake.perception.observation import Perceived, state_from_observation
+from ttp_drake.perception.observation import Perceived, state_from_observation, without_masked
 from ttp_drake.task.policy import Decision, History, Policy, Prompt
 from ttp_drake.task.state import Action
 from ttp_drake.task.tokens import Tokens
@@ -28,9 +28,11 @@ class TtpPlanner(LeafSystem):
     """Chooses the next action from the Tokenizer's observation, conditioned on one prompt.
 
     ``observation`` is the Tokenizer's output of that name (a `Perceived`); ``timestep`` is
-    the decision's index in the episode. The decision (action, chosen tokens and their
-    probabilities) is computed only when ``decision`` is evaluated, and cached until an input
-    changes, so the network runs once per decision, not per physics step.
+    the decision's index in the episode; ``masked_dishes`` (optional, a list of
+    `DishMask`) the counter dishes the arm could not move, which the planner leaves out. The
+    decision (action, chosen tokens and their probabilities) is computed only when
+    ``decision`` is evaluated, and cached until an input changes, so the network runs once
+    per decision, not per physics step.
 
     .. pydrake_system::
 
@@ -38,6 +40,7 @@ class TtpPlanner(LeafSystem):
         input_ports:
         - observation
         - timestep
+        - masked_dishes
         output_ports:
         - decision
     """
@@ -49,9 +52,11 @@ class TtpPlanner(LeafSystem):
         self._observation = self.DeclareAbstractInputPort(
             "observation", AbstractValue.Make(Perceived(None, [])))
         self._timestep = self.DeclareVectorInputPort("timestep", 1)
+        self._masked = self.DeclareAbstractInputPort("masked_dishes", AbstractValue.Make([]))
         self.DeclareAbstractOutputPort(
             "decision", lambda: AbstractValue.Make(_no_decision()), self._calc_decision,
-            prerequisites_of_calc={self._observation.ticket(), self._timestep.ticket()})
+            prerequisites_of_calc={self._observation.ticket(), self._timestep.ticket(),
+                                   self._masked.ticket()})
 
     @property
     def prompt(self) -> Prompt:
@@ -59,4 +64,6 @@ class TtpPlanner(LeafSystem):
 
     def _calc_decision(self, context, output) -> None:
         t = int(self._timestep.Eval(context)[0])
-        output.set_value(decide(self._policy, self._prompt, self._observation.Eval(context), t))
+        masks = self._masked.Eval(context) if self._masked.HasValue(context) else []
+        perceived = without_masked(self._observation.Eval(context), masks)
+        output.set_value(decide(self._policy, self._prompt, perceived, t))

@@ -1,10 +1,12 @@
 """The kitchen in metres, defined once: counter, sink, dishwasher, racks, placement candidates.
 
-World frame W: z up, origin on the floor below the Panda's base; the robot faces +x. The
-dishwasher stands in front of the robot, its door hinged at the bottom of the front face
-(opening towards the robot), its two racks sliding along -x out over the open door. The
-counter is on the robot's left (+y), the sink on its right (-y). The Drake scene builds
-exactly these boxes, and a placement candidate here is a real pose inside a real rack.
+World frame W: z up, origin on the floor. The dishwasher's front face is at x = 0.72, its door
+hinged at the bottom of that face (opening towards -x) and its two racks sliding along -x out
+over the open door. The Panda stands beside it, as a person would: on a pedestal off the open
+door's -y edge, half-way along the pulled-out racks, facing -x. On its right (+y) are the door
+and the racks, on its left (-y) the counter, on its front-left the sink. Every place the arm
+must serve is checked by `ttp-drake reach` (`ttp_drake.manipulation.reach`). The Drake scene
+builds exactly these boxes, and a placement candidate here is a real pose inside a real rack.
 """
 
 from __future__ import annotations
@@ -78,12 +80,19 @@ class DishwasherSpec:
     door_open_rad: float  # the door lies horizontal when open
 
 
-ROBOT_BASE_XYZ_M = (0.0, 0.0, 0.45)
-COUNTER = Box2(x_min=-0.45, x_max=0.75, y_min=0.32, y_max=1.15)  # y_min: clear of the open door
+# The Panda stands beside the dishwasher, as a person would: on a pedestal off the open door's
+# right edge (-y), half-way along the pulled-out racks, facing away from the tub (-x). Its
+# right (+y) sweeps the open door and the racks, its left (-y) the counter and the sink.
+ROBOT_BASE_XYZ_M = (0.43, -0.50, 0.40)
+ROBOT_BASE_YAW_RAD = math.pi
+COUNTER = Box2(x_min=-0.25, x_max=1.10, y_min=-1.25, y_max=-0.64)  # beside the dishwasher
+# Dishes spawn on the counter only with their centre this close (horizontally) to the arm's
+# base: `ttp-drake reach` audits that a dish there can be picked.
+SPAWN_RADIUS_M = 0.76
 COUNTER_TOP_Z_M = 0.45
-SINK = Box2(x_min=0.20, x_max=0.65, y_min=-0.80, y_max=-0.40)
+SINK = Box2(x_min=-0.34, x_max=0.06, y_min=-0.68, y_max=-0.30)
 SINK_DEPTH_M = 0.20
-SINK_DROP_XYZ_M = (0.425, -0.60, 0.55)  # where a dish is let go above the sink
+SINK_DROP_XYZ_M = (-0.14, -0.49, 0.55)  # where a dish is let go above the sink
 
 DISHWASHER = DishwasherSpec(
     front_x_m=0.72,  # close enough that the Panda reaches the bottom rack's handle
@@ -104,6 +113,13 @@ RACK_SPECS: dict[str, RackSpec] = {
     "bottom": RackSpec("bottom", (_RACK_DEPTH, _RACK_WIDTH), 0.10, _RACK_IN_X, _RACK_TRAVEL, 0.06),
     "top": RackSpec("top", (_RACK_DEPTH, _RACK_WIDTH), 0.40, _RACK_IN_X, _RACK_TRAVEL, 0.06),
 }
+
+
+def spawn_reachable(x_m, y_m):
+    """Whether (arrays of) counter points are where a dish may spawn: within SPAWN_RADIUS_M of
+    the arm's base."""
+    bx, by, _ = ROBOT_BASE_XYZ_M
+    return np.hypot(np.asarray(x_m) - bx, np.asarray(y_m) - by) <= SPAWN_RADIUS_M
 
 
 def rack(name: str) -> RackSpec:

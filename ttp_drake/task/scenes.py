@@ -32,7 +32,7 @@ def random_scene(rng: np.random.Generator, num_dishes: int, margin_m: float = 0.
     c = layout.COUNTER
     gx, gy = np.meshgrid(np.arange(c.x_min, c.x_max, GRID_M), np.arange(c.y_min, c.y_max, GRID_M))
     gx, gy = gx.ravel(), gy.ravel()
-    for _attempt in range(20):
+    for _attempt in range(50):
         cats = [pool[i] for i in rng.choice(len(pool), size=num_dishes, replace=False)]
         order = sorted(range(num_dishes), key=lambda i: -np.prod(category(cats[i]).footprint_half_m))
         boxes: list[tuple[float, float, float, float]] = []
@@ -45,14 +45,16 @@ def random_scene(rng: np.random.Generator, num_dishes: int, margin_m: float = 0.
                 hx, hy = hy, hx
             ok = (gx - hx >= c.x_min + margin_m) & (gx + hx <= c.x_max - margin_m)
             ok &= (gy - hy >= c.y_min + margin_m) & (gy + hy <= c.y_max - margin_m)
+            ok &= layout.spawn_reachable(gx, gy)
             for (bx0, bx1, by0, by1) in boxes:
                 ok &= (gx + hx + margin_m <= bx0) | (bx1 + margin_m <= gx - hx) | \
                       (gy + hy + margin_m <= by0) | (by1 + margin_m <= gy - hy)
             free = np.flatnonzero(ok)
             if free.size == 0:
                 break
-            # Uniform over free spots; after many failures, pack tightly (nearest a corner).
-            k = free[rng.integers(free.size)] if _attempt < 10 else free[np.argmin(gx[free] + gy[free])]
+            # Uniform over free spots; after many failures, pack tightly in rows from the
+            # counter's back edge (the reachable area is a disc's segment: rows, then along x).
+            k = free[rng.integers(free.size)] if _attempt < 10 else free[np.lexsort((gx[free], gy[free]))[0]]
             x, y = float(gx[k]), float(gy[k])
             boxes.append((x - hx, x + hx, y - hy, y + hy))
             poses[i] = counter_pose(x, y, yaw, cats[i])

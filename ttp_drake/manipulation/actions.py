@@ -1,0 +1,74 @@
+"""From the planner's action and what perception saw to an arm primitive: which grasp, which
+primitive, where the dish goes (the rack as measured, not as commanded)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ttp_drake.manipulation import grasps as G
+from ttp_drake.manipulation import primitives as P
+from ttp_drake.perception.observation import Perceived
+from ttp_drake.scene import motions
+from ttp_drake.task import layout
+from ttp_drake.task.categories import category
+from ttp_drake.task.state import Action
+
+
+def obstacles(perceived: Perceived, ref: int) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Boxes (centre, half-extents) of the other perceived counter dishes, for the fingers."""
+    out = []
+    for od in perceived.observation.dishes:
+        if od.ref != ref and od.on_counter:
+            hx, hy, hz = category(od.category).half_extents_m
+            r = max(hx, hy)
+            out.append((np.asarray(od.pose_W[:3]), np.array([r, r, hz])))
+    return out
+
+
+def rack_target_W(rack_name: str, cand: layout.Candidate, out_m: float) -> np.ndarray:
+    """The candidate's pose with the rack `out_m` out (as measured, not as commanded)."""
+    pose = layout.dish_in_rack_pose_W(cand, True)
+    pose[0] += layout.rack(rack_name).travel_m - out_m
+    return pose
+
+
+def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q_now: np.ndarray,
+                dishwasher_q: np.ndarray, t0_s: float, skip_grasps: int = 0
+                ) -> tuple[str, list[motions.Waypoint]]:
+    """The primitive (its name and joint plan) that carries out `action`; CannotExecute if none.
+    `skip_grasps`: how many of the best grasps of this dish already missed (tried last)."""
+    door, top, bottom = (float(v) for v in dishwasher_q[:3])
+    if action.kind == "toggle":
+        if action.target == "door":
+            if door < 0.5 * layout.DISHWASHER.door_open_rad:
+                return "open door", P.open_door(model, q_now, t0_s)
+            return "close door", P.close_door(model, q_now, t0_s)
+        out = {"top": top, "bottom": bottom}[action.target]
+        goal = 0.0 if out > 0.5 * layout.rack(action.target).travel_m else P.RACK_PULL_M
+        verb = "push in" if goal == 0.0 else "pull out"
+        return f"{verb} the {action.target} rack", P.move_rack(model, q_now, t0_s, action.target, out, goal)
+    od = next(o for o in perceived.observation.dishes if o.ref == int(action.target))
+    cands = G.select_grasps(model, od.category, od.pose_W, q_now, obstacles(perceived, od.ref), top_k=8)
+    k = skip_grasps % len(cands) if cands else 0
+    cands = cands[k:] + cands[:k]
+    if not cands:
+        raise P.CannotExecute(f"no reachable, collision-free pinch of the {od.category} at "
+                              f"{np.round(od.pose_W[:3], 3).tolist()}")
+    why: list[str] = []
+    # On edge, the hand ends on the dish's -y side (pointing +y) or its +y side: near the arm's
+    # base one of them is out of reach.
+    sides = (1.0, -1.0) if od.category in layout.STAND_ON_EDGE else (1.0,)
+    for g in cands:
+        for side in sides:
+            try:
+                if action.kind == "sink":
+                    return (f"{od.category} to the sink",
+                            P.pick_and_drop_in_sink(model, q_now, t0_s, g, od.category, od.pose_W))
+                cand = layout.candidates(action.rack, od.category)[action.candidate]
+                target = rack_target_W(action.rack, cand, {"top": top, "bottom": bottom}[action.rack])
+                return (f"{od.category} to the {action.rack} rack",
+                        P.pick_and_place(model, q_now, t0_s, g, od.category, od.pose_W, target, side=side))
+            except P.CannotExecute as e:
+                if str(e) not in why:
+                    why.append(str(e))
+    raise P.CannotExecute(f"none of {len(cands)} grasps works: " + "; ".join(why))

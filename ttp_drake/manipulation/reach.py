@@ -1,0 +1,294 @@
+"""The reach audit: can the arm serve every place of the workcell with a collision-free posture?
+
+For each set of hand poses the episode needs (counter spawn cells, each rack's placement
+candidates per category, the door's handle over the part of its swing the arm pulls, the rack
+handles over their travel, the sink drop), the fraction for which the arm has an IK solution
+(`scene.motions.solve_ik`, tried from several seeds) whose links and hand keep clear of the
+kitchen and the dishwasher, as a `SceneGraphCollisionChecker` on a plant holding exactly the
+station's furniture says, with the dishwasher's joints where the episode has them then.
+A pose counts as reached when the pose and its approach (pre-grasp, or the pose above a
+placement) are both reached. The poses are the primitives' own (`manipulation.primitives`,
+`manipulation.grasps`), so the audit checks what the arm will be asked to do.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.math import RigidTransform
+
+from ttp_drake.manipulation import grasps as G
+from ttp_drake.manipulation import primitives as P
+from ttp_drake.scene import motions, panda
+from ttp_drake.task import layout
+from ttp_drake.task.categories import CATEGORY_NAMES, category
+
+ENV_PADDING_M = 0.005  # links and hand keep this far from the furniture
+COUNTER_PROBES = ("cup", "big_plate")  # the shortest rim and the widest dish
+
+
+@dataclass
+class ReachSet:
+    """One set of places: each with a label, a world point (for the plot) and whether reached."""
+
+    name: str
+    labels: list[str] = field(default_factory=list)
+    points_W: list[tuple[float, float, float]] = field(default_factory=list)
+    reached: list[bool] = field(default_factory=list)
+
+    @property
+    def fraction(self) -> float:
+        return float(np.mean(self.reached)) if self.reached else float("nan")
+
+    def missed(self) -> list[str]:
+        return [lab for lab, ok in zip(self.labels, self.reached) if not ok]
+
+
+class Workcell:
+    """The arm's IK model and a collision checker on the kitchen + dishwasher + arm + hand."""
+
+    def __init__(self):
+        from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
+
+        from ttp_drake.scene.models import model_path
+
+        self.model = motions.arm_model()
+        b = RobotDiagramBuilder(time_step=0.0)
+        plant = b.plant()
+        b.parser().AddModels(str(model_path("kitchen/kitchen.sdf")))
+        (self._dw,) = b.parser().AddModels(str(model_path("dishwasher/dishwasher.sdf")))
+        arm, hand = panda.add_panda(plant)
+        plant.Finalize()
+        self._plant, self._arm, self._hand = plant, arm, hand
+        diagram = b.Build()
+        self.checker = SceneGraphCollisionChecker(
+            model=diagram, robot_model_instances=[arm, hand], edge_step_size=0.05,
+            env_collision_padding=ENV_PADDING_M, self_collision_padding=0.0)
+        # As in the station: nothing inside the robot collides (its capsules overlap at the
+        # joints), and the arm's base stands on the pedestal.
+        robot = [plant.get_body(i) for inst in (arm, hand) for i in plant.GetBodyIndices(inst)]
+        for i, a in enumerate(robot):
+            for b_ in robot[i + 1:]:
+                self.checker.SetCollisionFilteredBetween(a, b_, True)
+        kitchen = plant.GetBodyByName("kitchen")
+        for name in ("panda_link0", "panda_link1"):
+            self.checker.SetCollisionFilteredBetween(plant.GetBodyByName(name, arm), kitchen, True)
+        self._ctx = plant.CreateDefaultContext()
+
+    def collision_free(self, q_arm, width_m: float, dishwasher_q: Sequence[float]) -> bool:
+        p, ctx = self._plant, self._ctx
+        p.SetPositions(ctx, self._arm, np.asarray(q_arm, float))
+        p.SetPositions(ctx, self._hand, [width_m / 2, width_m / 2])
+        door, top, bottom = dishwasher_q
+        p.GetJointByName("door_hinge", self._dw).set_angle(ctx, door)
+        p.GetJointByName("top_rack_slide", self._dw).set_translation(ctx, top)
+        p.GetJointByName("bottom_rack_slide", self._dw).set_translation(ctx, bottom)
+        return bool(self.checker.CheckConfigCollisionFree(p.GetPositions(ctx)))
+
+    def solve(self, X_WG: RigidTransform, dishwasher_q, width_m: float = P.OPEN_M,
+              seeds: Iterable = ()) -> np.ndarray | None:
+        """A collision-free IK solution for the hand at X_WG, or None."""
+        tried: list[np.ndarray] = []
+        for seed in (*seeds, panda.HOME_Q, *motions.RESTARTS):
+            try:
+                q = motions.solve_ik(self.model, X_WG, seed)
+            except motions.IkFailed:
+                continue
+            if any(np.allclose(q, t, atol=1e-3) for t in tried):
+                continue
+            tried.append(q)
+            if self.collision_free(q, width_m, dishwasher_q):
+                return q
+        return None
+
+    def reaches(self, path: Sequence[RigidTransform], dishwasher_q, width_m: float = P.OPEN_M) -> bool:
+        """Whether every pose of a short path (approach first) has a collision-free solution,
+        each seeded from the one before."""
+        q = None
+        for X in path:
+            q = self.solve(X, dishwasher_q, width_m, () if q is None else (q,))
+            if q is None:
+                return False
+        return True
+
+
+DOOR_OPEN_Q = (layout.DISHWASHER.door_open_rad, 0.0, 0.0)
+
+
+def _rack_out_q(rack_name: str) -> tuple[float, float, float]:
+    return (layout.DISHWASHER.door_open_rad, P.RACK_PULL_M if rack_name == "top" else 0.0,
+            P.RACK_PULL_M if rack_name == "bottom" else 0.0)
+
+
+def counter_cells(spacing_m: float) -> list[tuple[float, float]]:
+    """The cells of a grid over the counter where `random_scene` may put a dish's centre."""
+    c = layout.COUNTER
+    xs = np.arange(c.x_min + spacing_m / 2, c.x_max, spacing_m)
+    ys = np.arange(c.y_min + spacing_m / 2, c.y_max, spacing_m)
+    return [(float(x), float(y)) for x in xs for y in ys if layout.spawn_reachable(x, y)]
+
+
+def _any_pinch(cell: Workcell, category_name: str, pose_W, dishwasher_q) -> bool:
+    for X in G.pinch_poses(category_name, pose_W):
+        X_pre = RigidTransform(X.rotation(), X.translation() + [0, 0, G.PRE_GRASP_M])
+        if cell.reaches([X_pre, X], dishwasher_q):
+            return True
+    return False
+
+
+def audit_counter(cell: Workcell, spacing_m: float) -> ReachSet:
+    out = ReachSet("counter spawn cells")
+    for x, y in counter_cells(spacing_m):
+        ok = True
+        for cat in COUNTER_PROBES:  # every yaw the generator makes is a turn of these pinches
+            ok = ok and _any_pinch(cell, cat, _counter_pose(cat, x, y), DOOR_OPEN_Q)
+        out.labels.append(f"({x:.2f}, {y:.2f})")
+        out.points_W.append((x, y, layout.COUNTER_TOP_Z_M))
+        out.reached.append(ok)
+    return out
+
+
+def _counter_pose(category_name: str, x: float, y: float, yaw: float = 0.0) -> np.ndarray:
+    z = layout.COUNTER_TOP_Z_M + category(category_name).half_extents_m[2]
+    return np.array([x, y, z, *layout.yaw_quaternion(yaw)])
+
+
+# Where a dish is picked for the rack audit: the middle of the spawn area, near the arm.
+_PICK_XY = (layout.ROBOT_BASE_XYZ_M[0], layout.ROBOT_BASE_XYZ_M[1] - 0.35)
+
+
+def place_paths(category_name: str, cand: layout.Candidate) -> list[list[RigidTransform]]:
+    """For each pinch of a dish picked on the counter, the hand's path onto the candidate
+    (as `primitives.pick_and_place` computes it), approach first."""
+    pose = _counter_pose(category_name, *_PICK_XY)
+    target = layout.dish_in_rack_pose_W(cand, True)
+    target[0] += layout.rack(cand.rack).travel_m - P.RACK_PULL_M
+    out = []
+    sides = (1.0, -1.0) if category_name in layout.STAND_ON_EDGE else (1.0,)
+    for X_WG in G.pinch_poses(category_name, pose):
+        for side in sides:  # as `actions.plan_action` tries them
+            try:
+                X_OG = P._X_WO(pose).inverse() @ X_WG
+                X_WO_t = P.place_X_WO(category_name, pose, X_WG, target, side)
+                X_place = RigidTransform(X_WO_t.rotation(),
+                                         X_WO_t.translation() + [0, 0, P.PLACE_DROP_M]) @ X_OG
+                out.append(P.place_approach(X_place, X_OG.inverse(), category_name,
+                                            P.CARRY_CLEARANCE_M + 0.1))
+            except P.CannotExecute:
+                continue
+    return out
+
+
+def audit_rack(cell: Workcell, rack_name: str, category_name: str) -> ReachSet:
+    out = ReachSet(f"{rack_name} rack: {category_name}")
+    for c in layout.candidates(rack_name, category_name):
+        p = layout.dish_in_rack_pose_W(c, True)
+        ok = any(cell.reaches(path, _rack_out_q(rack_name), width_m=0.0)
+                 for path in place_paths(category_name, c))
+        out.labels.append(f"candidate {c.index}")
+        out.points_W.append(tuple(float(v) for v in p[:3]))
+        out.reached.append(ok)
+    return out
+
+
+def audit_rack_handle(cell: Workcell, rack_name: str, steps: int) -> ReachSet:
+    out = ReachSet(f"{rack_name} rack handle over its travel")
+    for out_m in np.linspace(0.0, P.RACK_PULL_M, steps):
+        q = list(_rack_out_q(rack_name))
+        q[1 if rack_name == "top" else 2] = float(out_m)
+        ok = False
+        for pulling in (True, False):  # gripping it to pull, the fingertips on it to push
+            ok = any(cell.reaches(P.rack_handle_poses(rack_name, float(out_m), pulling, r)[::-1], q,
+                                  width_m=P.BAR_OPEN_M) for r in P.HANDLE_REACHES_M)
+            if not ok:
+                break
+        out.labels.append(f"{out_m:.2f} m out")
+        out.points_W.append(tuple(float(v) for v in P.rack_bar_W(rack_name, float(out_m))))
+        out.reached.append(ok)
+    return out
+
+
+def audit_door(cell: Workcell, steps: int) -> ReachSet:
+    out = ReachSet("door handle over its pull")
+    for theta in np.linspace(0.0, P.DOOR_PULL_RAD, steps):
+        X = P.door_handle_pose(float(theta))
+        out.labels.append(f"{math.degrees(theta):.0f} deg")
+        out.points_W.append(tuple(float(v) for v in X.translation()))
+        out.reached.append(cell.reaches([X], (float(theta), 0.0, 0.0), width_m=P.BAR_OPEN_M))
+    return out
+
+
+def audit_sink(cell: Workcell) -> ReachSet:
+    out = ReachSet("sink drop")
+    for cat in CATEGORY_NAMES:
+        pose = _counter_pose(cat, *_PICK_XY)
+        ok = False
+        for X_WG in G.pinch_poses(cat, pose):
+            X_drop = P.sink_drop_pose(pose, X_WG)
+            if cell.reaches([X_drop], DOOR_OPEN_Q, width_m=0.0):
+                ok = True
+                break
+        out.labels.append(cat)
+        out.points_W.append(layout.SINK_DROP_XYZ_M)
+        out.reached.append(ok)
+    return out
+
+
+def audit(spacing_m: float = 0.05, swing_steps: int = 7,
+          progress: Callable[[str], None] | None = None) -> list[ReachSet]:
+    """Every set of the workcell; `spacing_m` is the counter grid's, `swing_steps` the number
+    of door angles and rack positions checked."""
+    cell = Workcell()
+    jobs: list[Callable[[], ReachSet]] = [lambda: audit_counter(cell, spacing_m)]
+    for r in layout.RACKS:
+        for cat in CATEGORY_NAMES:
+            if layout.candidates(r, cat):
+                jobs.append(lambda r=r, cat=cat: audit_rack(cell, r, cat))
+    jobs += [lambda: audit_door(cell, swing_steps)]
+    jobs += [lambda r=r: audit_rack_handle(cell, r, swing_steps) for r in layout.RACKS]
+    jobs.append(lambda: audit_sink(cell))
+    out = []
+    for job in jobs:
+        s = job()
+        out.append(s)
+        if progress:
+            progress(s)
+    return out
+
+
+def plot_top_view(sets: list[ReachSet], path) -> None:
+    """A top view of the counter, the pulled-out racks and the sink, each place coloured by
+    whether the arm reaches it."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Circle, Rectangle
+
+    fig, ax = plt.subplots(figsize=(7, 7))
+    for box, colour, label in ((layout.COUNTER, "#d8c3a5", "counter"), (layout.SINK, "#b0c4de", "sink")):
+        ax.add_patch(Rectangle((box.x_min, box.y_min), *box.size, color=colour, alpha=0.6, label=label))
+    r = layout.rack("top")
+    cx = r.center_x_m(True) + r.travel_m - P.RACK_PULL_M
+    ax.add_patch(Rectangle((cx - r.inner_size_m[0] / 2, -r.inner_size_m[1] / 2), *r.inner_size_m,
+                           fill=False, lw=1.5, label="racks (pulled out)"))
+    bx, by, _ = layout.ROBOT_BASE_XYZ_M
+    ax.add_patch(Circle((bx, by), 0.11, color="#444444", label="arm base"))
+    for s in sets:
+        pts = np.array(s.points_W)
+        ok = np.array(s.reached)
+        ax.scatter(pts[ok, 0], pts[ok, 1], s=14, c="#2e8b57", marker="o")
+        ax.scatter(pts[~ok, 0], pts[~ok, 1], s=30, c="#d62728", marker="x")
+    ax.scatter([], [], c="#2e8b57", label="reached")
+    ax.scatter([], [], c="#d62728", marker="x", label="not reached")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title("ttp-drake reach: top view of the workcell")
+    ax.legend(loc="upper right", fontsize=8)
+    ax.autoscale()
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
