@@ -25,7 +25,13 @@ def test_yaml_round_trip(tmp_path):
     ("train: {optimizer: rmsprop}\n", ["train.optimizer", "'rmsprop'", "sgd"]),
     ("optim: {}\n", ["optim", "unknown section"]),
     ("model: {num_heads: 3}\n", ["model.num_heads", "3", "256"]),
-    ("train: {batch_pairs: 0}\n", ["train.batch_pairs", "at least 1"]),
+    ("train: {batch_pairs: 0}\n", ["train.batch_pairs", "must be in [1, 4096]"]),
+    ("model: {dropout: 2.0}\n", ["model.dropout", "2.0", "[0, 1)"]),
+    ("model: {num_heads: 0}\n", ["model.num_heads", "0", "[1, 64]"]),
+    ("train: {val_fraction: 5.0}\n", ["train.val_fraction", "5.0"]),
+    ("train: {lr: .nan}\n", ["train.lr", ".nan", "not a finite number"]),
+    ("train: {lr: 1e999}\n", ["train.lr", "not a finite number"]),
+    ("train: {lr: 1.0}\ntrain: {lr: 2.0}\n", ["train", "repeated key"]),
 ])
 def test_bad_config_names_file_key_and_value(tmp_path, text, names):
     p = tmp_path / "bad.yaml"

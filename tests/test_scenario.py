@@ -73,7 +73,7 @@ def test_scenario_from_string_with_pose_and_random_dishes():
           dishes:
           - category: tray
             X_WO: {translation: [0.3, 0.5, 0.483], rotation: !Rpy {deg: [0, 0, 90]}}
-          random_dishes: {count: 3, seed: 7}
+          random_dishes: {count: 3, seed: 8}  # seed 7 puts a big bowl into the tray: rejected
           dishwasher: {door_rad: 1.5707963, top_rack_m: 0.45}
         """))
     X = s.dishes[0].X_WO.GetDeterministicValue()

@@ -25,8 +25,23 @@ COMMAND_MODULES: tuple[str, ...] = (
 )
 
 
+MAX_MESSAGE = 400  # characters of an error line
+
+
+class _Parser(argparse.ArgumentParser):
+    """Usage errors as one line (the README's promise), exit status 2."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: {_one_line(message)} (see {self.prog} --help)\n")
+
+
+def _one_line(message: str) -> str:
+    text = " ".join(str(message).split())
+    return text if len(text) <= MAX_MESSAGE else text[: MAX_MESSAGE - 3] + "..."
+
+
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
+    p = _Parser(
         prog="ttp-drake",
         description="Transformer Task Planner on a Drake dishwasher-loading station.",
     )
@@ -41,11 +56,11 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args.run(args) or 0)
     except UserError as e:
-        print(f"ttp-drake: {e}", file=sys.stderr)
+        print(f"ttp-drake: {_one_line(e)}", file=sys.stderr)
         return 2
     except OSError as e:  # a path the user gave: missing, a directory, not writable
-        where = e.filename if e.filename is not None else ""
-        print(f"ttp-drake: {where}: {e.strerror or e}", file=sys.stderr)
+        where = f"{e.filename}: " if e.filename is not None else ""
+        print(f"ttp-drake: {_one_line(where + (e.strerror or str(e)))}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("ttp-drake: interrupted", file=sys.stderr)

@@ -71,10 +71,9 @@ from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 from pydrake.systems.primitives import MatrixGain, StateInterpolatorWithDiscreteDerivative
 from pydrake.systems.sensors import RgbdSensor
 
-from ttp_drake.scenario import DishSpawn, Scenario
+from ttp_drake.scenario import Scenario, dish_spawns, spawn_pose_W
 from ttp_drake.scene import panda
 from ttp_drake.scene.models import model_path
-from ttp_drake.task import layout
 
 HAND_KP = 2.0e5  # N/m: a finger 0.4 mm or more short of its target squeezes at the limit
 HAND_KD = 200.0  # N s/m
@@ -86,42 +85,6 @@ class DishInfo:
     name: str  # model instance name, e.g. "dish3::cup"
     category: str
     X_WO: RigidTransform  # initial pose
-
-
-def dish_spawns(scenario: Scenario) -> list[DishSpawn]:
-    """The scenario's listed dishes followed by its random counter layout (if any)."""
-    from pydrake.common.schema import Transform
-
-    spawns = list(scenario.dishes)
-    if scenario.random_dishes.count > 0:
-        from ttp_drake.task.scenes import random_scene
-
-        rng = np.random.default_rng(scenario.random_dishes.seed)
-        state = random_scene(rng, scenario.random_dishes.count)
-        for d in state.dishes:
-            x, y, z, qw, qx, qy, qz = d.pose_counter
-            yaw_deg = float(np.degrees(2 * np.arctan2(qz, qw)))
-            t = Transform()
-            t.translation = [x, y, z]
-            t.set_rotation_rpy_deg([0.0, 0.0, yaw_deg])
-            spawns.append(DishSpawn(category=d.category, X_WO=t))
-    return spawns
-
-
-SPAWN_FRAMES = ("world", "top_rack", "bottom_rack")
-
-
-def spawn_pose_W(spawn: DishSpawn, scenario: Scenario) -> RigidTransform:
-    """X_WO of a spawn whose pose may be given in a rack's frame (`base_frame: top_rack`: the
-    centre of that rack's floor, where the scenario's dishwasher joints put it)."""
-    X = spawn.X_WO.GetDeterministicValue()
-    frame = spawn.X_WO.base_frame or "world"
-    if frame == "world":
-        return X
-    rack_name = frame.removesuffix("_rack")
-    spec = layout.rack(rack_name)
-    out_m = getattr(scenario.dishwasher, f"{rack_name}_rack_m")
-    return RigidTransform([spec.center_in_x_m - out_m, 0.0, spec.floor_z_m]) @ X
 
 
 def AddStationModels(plant: MultibodyPlant, scenario: Scenario) -> list[DishInfo]:

@@ -33,8 +33,9 @@ def register(sub) -> None:
 
 
 def _run(module, args) -> int:
-    from ttp_drake.io import write_json_atomic
+    from ttp_drake.io import check_writable, write_json_atomic
 
+    check_writable(args.json, "--json")
     report = module.run(args)
     for k, v in report.items():
         if not isinstance(v, (dict, list)):

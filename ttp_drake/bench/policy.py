@@ -4,14 +4,16 @@ from __future__ import annotations
 
 import time
 
+from ttp_drake.cli_types import COUNT, THREADS, int_in
 from ttp_drake.scene.models import MODELS_DIR
 
 
 def add_arguments(p) -> None:
     p.add_argument("--checkpoint", default=str(MODELS_DIR / "ttp"), help="checkpoint directory")
-    p.add_argument("--prompt-steps", type=int, default=30, help="steps of the prompt demonstration")
-    p.add_argument("--decisions", type=int, default=200, help="decisions to time")
-    p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--prompt-steps", type=int_in(1, 1000), default=30,
+                   help="steps of the prompt demonstration")
+    p.add_argument("--decisions", type=COUNT, default=200, help="decisions to time")
+    p.add_argument("--threads", type=THREADS, default=1)
 
 
 def run(args) -> dict:

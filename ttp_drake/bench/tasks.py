@@ -6,10 +6,12 @@ import os
 import tempfile
 import time
 
+from ttp_drake.cli_types import COUNT, THREADS
+
 
 def add_arguments(p) -> None:
-    p.add_argument("--sessions-per-preference", type=int, default=100)
-    p.add_argument("--workers", type=int, default=None)
+    p.add_argument("--sessions-per-preference", type=COUNT, default=100)
+    p.add_argument("--workers", type=THREADS, default=None)
 
 
 def run(args) -> dict:

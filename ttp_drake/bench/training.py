@@ -6,6 +6,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from ttp_drake.cli_types import COUNT, THREADS, float_in, int_in
 from ttp_drake.scene.models import MODELS_DIR
 
 TARGETS = {"packing_efficiency": 0.95, "inverse_edit_distance": 0.95, "temporal_efficiency": 0.90,
@@ -15,16 +16,17 @@ TARGETS = {"packing_efficiency": 0.95, "inverse_edit_distance": 0.95, "temporal_
 def add_arguments(p) -> None:
     p.add_argument("--preferences", default=str(MODELS_DIR / "ttp" / "training_preferences.yaml"),
                    help="training preferences (default: the shipped checkpoint's)")
-    p.add_argument("--sessions-per-preference", type=int, default=20)
-    p.add_argument("--dynamic-sessions-per-preference", type=int, default=10)
+    p.add_argument("--sessions-per-preference", type=COUNT, default=20)
+    p.add_argument("--dynamic-sessions-per-preference", type=int_in(0), default=10)
     p.add_argument("--config", default=str(MODELS_DIR / "ttp" / "train.yaml"),
                    help="model and training config")
-    p.add_argument("--max-minutes", type=float, default=None, help="override the config's time limit")
-    p.add_argument("--eval-preferences", type=int, default=10,
+    p.add_argument("--max-minutes", type=float_in(0.0, 1e5), default=None,
+                   help="override the config's time limit")
+    p.add_argument("--eval-preferences", type=COUNT, default=10,
                    help="unseen preferences of the closed-loop check after each validation")
-    p.add_argument("--eval-episodes", type=int, default=2)
+    p.add_argument("--eval-episodes", type=COUNT, default=2)
     p.add_argument("--out", default=None, help="where to keep data and checkpoint (default: a temp dir)")
-    p.add_argument("--workers", type=int, default=None, help="generator processes")
+    p.add_argument("--workers", type=THREADS, default=None, help="generator processes")
 
 
 def run(args) -> dict:

@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from ttp_drake.cli_types import int_in
 from ttp_drake.scene.models import MODELS_DIR
 
 DEFAULT_PROMPT = MODELS_DIR.parent / "diagrams" / "prompt_default.json"
@@ -44,7 +45,7 @@ def register(sub) -> None:
     p.add_argument("--out", default="out/demo", metavar="DIR", help="where the report goes")
     p.add_argument("--no-execute", action="store_true",
                    help="stop at the plan: do not carry it out with the arm in the physics simulation")
-    p.add_argument("--max-steps", type=int, default=40, metavar="N",
+    p.add_argument("--max-steps", type=int_in(1, 1000), default=40, metavar="N",
                    help="decisions the arm carries out at most")
     p.set_defaults(run=run)
 
@@ -55,6 +56,7 @@ def run(args) -> int:
 
     from ttp_drake.closed_loop import MakeClosedLoopDiagram, print_step, run_episode
     from ttp_drake.io import write_json_atomic
+    from ttp_drake.outputs import check_outputs
     from ttp_drake.perception.demo import load_prompt
     from ttp_drake.perception.observation import state_from_observation
     from ttp_drake.scenario import load_scenario
@@ -63,6 +65,8 @@ def run(args) -> int:
     from ttp_drake.task.rollout import rollout_batch
     from ttp_drake.task.session import record_expert
 
+    check_outputs({"--out report.json": Path(args.out) / "report.json"},
+                  {"--scenario": args.scenario, "--prompt": args.prompt, "--checkpoint": args.checkpoint})
     prompt = load_prompt(args.prompt)
     policy = make_policy(args.policy, args.checkpoint, prompt, args.prompt)
     scenario = load_scenario(args.scenario, args.scenario_name)

@@ -35,8 +35,10 @@ def register(sub) -> None:
 
 
 def run_calibrate(args) -> int:
+    from ttp_drake.outputs import check_outputs
     from ttp_drake.perception import real2sim
 
+    check_outputs({"--out": args.out}, {"--points": args.points})
     maps, residuals = real2sim.calibrate(real2sim.load_points(args.points))
     for r in residuals:
         A = maps.areas[r.area].A
@@ -54,11 +56,15 @@ def run_perceive(args) -> int:
     from pydrake.systems.framework import DiagramBuilder
 
     from ttp_drake.io import write_json_atomic
+    from ttp_drake.outputs import check_outputs
     from ttp_drake.perception.real2sim import Real2SimMaps
     from ttp_drake.scenario import load_scenario
     from ttp_drake.station import MakeStation, fix_commands
     from ttp_drake.systems.perception import add_perception
 
+    check_outputs({"--json": args.json, "--snapshot": args.snapshot},
+                  {"--scenario": args.scenario, "--maps": args.maps})
+    check_outputs({"--json": args.json}, {"--snapshot": args.snapshot})
     scenario = load_scenario(args.scenario, args.scenario_name)
     maps = Real2SimMaps.load(args.maps) if args.maps else None
     b = DiagramBuilder()

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from ttp_drake.cli_types import SECONDS, int_in
+
 
 def register(sub) -> None:
     p = sub.add_parser("simulate", help="simulate the station (arm holding its pose, dishes resting)")
@@ -11,7 +13,7 @@ def register(sub) -> None:
     p.add_argument("--meshcat", action="store_true",
                    help="serve the scene on Meshcat (localhost only) and keep it open at the end")
     p.add_argument("--record", metavar="OUT.html", help="save a self-contained Meshcat recording")
-    p.add_argument("--duration", type=float, default=2.0, metavar="S", help="simulated seconds")
+    p.add_argument("--duration", type=SECONDS, default=2.0, metavar="S", help="simulated seconds")
     p.add_argument("--images", metavar="DIR", help="also save each camera's RGB and depth at the end")
     p.add_argument("--json", metavar="OUT", help="write the report as one JSON object")
     p.add_argument("--prompt", metavar="FILE",
@@ -25,7 +27,7 @@ def register(sub) -> None:
     d.add_argument("--scenario", metavar="YAML")
     d.add_argument("--scenario-name", metavar="NAME", default="default")
     d.add_argument("--out", metavar="FILE.svg", required=True)
-    d.add_argument("--depth", type=int, default=1, help="how many levels of subdiagrams to expand")
+    d.add_argument("--depth", type=int_in(0, 16), default=1, help="how many levels of subdiagrams to expand")
     d.set_defaults(run=run_diagram)
 
 
@@ -35,8 +37,8 @@ def run_simulate(args) -> int:
     import numpy as np
     from pydrake.systems.analysis import Simulator
 
-    from ttp_drake.errors import UserError
     from ttp_drake.io import write_bytes_atomic, write_json_atomic, write_text_atomic
+    from ttp_drake.outputs import check_outputs
     from ttp_drake.scenario import load_scenario
     from ttp_drake.station import (
         MakeStation,
@@ -47,8 +49,11 @@ def run_simulate(args) -> int:
         station_dishes,
     )
 
-    if args.duration <= 0:
-        raise UserError(f"--duration: {args.duration!r}: must be > 0")
+    check_outputs({"--json": args.json, "--record": args.record},
+                  {"--scenario": args.scenario, "--prompt": args.prompt, "--checkpoint": args.checkpoint})
+    if args.images:
+        check_outputs({"--images": args.images}, {"--scenario": args.scenario, "--prompt": args.prompt,
+                                                  "--checkpoint": args.checkpoint}, ("--images",))
     scenario = load_scenario(args.scenario, args.scenario_name)
     meshcat = make_meshcat() if (args.meshcat or args.record) else None
     t0 = time.perf_counter()
@@ -147,9 +152,11 @@ def run_diagram(args) -> int:
 
     from ttp_drake.errors import UserError
     from ttp_drake.io import write_bytes_atomic
+    from ttp_drake.outputs import check_outputs
     from ttp_drake.scenario import load_scenario
     from ttp_drake.station import MakeStation
 
+    check_outputs({"--out": args.out}, {"--scenario": args.scenario})
     dot = shutil.which("dot")
     if dot is None:
         raise UserError("graphviz's `dot` is not installed (Debian package graphviz; `make setup`)")

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from ttp_drake.cli_types import COUNT, SEED, THREADS
+
 
 def register(sub) -> None:
     g = sub.add_parser("generate", help="generate expert demonstration sessions",
@@ -11,10 +13,13 @@ def register(sub) -> None:
     g.add_argument("--out", required=True, metavar="DIR", help="output directory")
     g.add_argument("--preferences", metavar="FILE",
                    help="preference YAML (default: the 7 training preferences)")
-    g.add_argument("--sessions-per-preference", type=int, default=100, metavar="N")
+    g.add_argument("--sessions-per-preference", type=COUNT, default=100, metavar="N")
     g.add_argument("--setting", choices=("full", "dynamic"), default="full")
-    g.add_argument("--seed", type=int, default=0)
-    g.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
+    g.add_argument("--seed", type=SEED, default=0)
+    g.add_argument("--workers", type=THREADS, default=None, help="processes (default: all cores)")
+    g.add_argument("--fresh", action="store_true",
+                   help="delete the sessions an earlier generate wrote into --out (with other "
+                        "arguments) and start afresh; without it, other arguments are refused there")
     g.set_defaults(run=run_generate)
 
     i = sub.add_parser("import-original",
@@ -25,15 +30,18 @@ def register(sub) -> None:
 
 
 def run_generate(args) -> int:
-    from ttp_drake.errors import UserError
+    from pathlib import Path
+
+    from ttp_drake.outputs import check_outputs
     from ttp_drake.task import preferences
     from ttp_drake.task.generate import generate
 
-    if args.sessions_per_preference < 1:
-        raise UserError(f"--sessions-per-preference: {args.sessions_per_preference}: must be >= 1")
+    check_outputs({"--out": Path(args.out) / "preferences.yaml"}, {"--preferences": args.preferences})
     prefs = preferences.load(args.preferences) if args.preferences else list(preferences.training())
-    r = generate(args.out, prefs, args.sessions_per_preference, args.setting, args.seed, args.workers)
-    print(f"{r.written} sessions written, {r.skipped} already there, "
+    r = generate(args.out, prefs, args.sessions_per_preference, args.setting, args.seed, args.workers,
+                 fresh=args.fresh)
+    damaged = f" ({r.replaced_damaged} over damaged files)" if r.replaced_damaged else ""
+    print(f"{r.written} sessions written{damaged}, {r.skipped} already there, "
           f"{r.preferences} preferences x {args.sessions_per_preference}, setting {args.setting}")
     print(f"files: {r.out_dir}/<preference>/sess_*.json (preferences: {r.out_dir}/preferences.yaml)")
     return 0

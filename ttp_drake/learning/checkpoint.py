@@ -2,8 +2,9 @@
 `config.yaml` (the architecture, and the training recipe that made it), `card.md` and
 `card.json` (training preferences, data size, commands, metrics), and, while training,
 `trainer_state.pt` (model, optimiser, scheduler, position in the data stream, curves;
-tensors and plain values only, read with `torch.load(weights_only=True)`). Every file is
-written atomically.
+tensors and plain values only, read with `torch.load(weights_only=True)`). The whole
+directory is written as one set (`ttp_drake.outputs.staged_dir`); loaded weights must be
+finite.
 """
 
 from __future__ import annotations
@@ -15,12 +16,13 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import torch
+from safetensors import SafetensorError
 from safetensors.torch import load as st_load
 from safetensors.torch import save as st_save
 from torch import nn
 
-from ttp_drake.errors import UserError
-from ttp_drake.io import write_bytes_atomic, write_json_atomic, write_text_atomic
+from ttp_drake.errors import UserError, field_error
+from ttp_drake.io import read_bytes, read_json, write_bytes_atomic, write_json_atomic, write_text_atomic
 from ttp_drake.learning import config as config_mod
 from ttp_drake.learning.config import Config, ModelConfig, RLConfig
 from ttp_drake.learning.model import build
@@ -30,6 +32,7 @@ CONFIG_FILE = "config.yaml"
 STATE_FILE = "trainer_state.pt"
 CARD_JSON = "card.json"
 CARD_MD = "card.md"
+MAX_WEIGHTS_BYTES = 4 << 30  # a checkpoint of this project is a few MB
 
 
 def save_model(out: Path, model: nn.Module) -> None:
@@ -51,25 +54,38 @@ def load_model(ckpt: str | Path) -> tuple[nn.Module, ModelConfig, dict]:
             raise UserError(f"{ckpt}: not a checkpoint (missing {f})")
     cfg = config_mod.load_model_config(ckpt / CONFIG_FILE)
     model = build(cfg)
-    sd = st_load((ckpt / MODEL_FILE).read_bytes())
+    path = ckpt / MODEL_FILE
+    try:
+        sd = st_load(read_bytes(path, "weights", MAX_WEIGHTS_BYTES))
+    except SafetensorError as e:
+        raise UserError(f"{path}: not a safetensors file (truncated?): {str(e)[:120]}") from None
+    check_finite(sd, path)
     try:
         model.load_state_dict(sd)
     except RuntimeError as e:
         raise UserError(f"{ckpt / MODEL_FILE}: weights do not fit {ckpt / CONFIG_FILE}: "
-                        f"{str(e).splitlines()[0]}") from None
+                        f"{str(e).splitlines()[0][:200]}") from None
     model.eval()
     card = read_card(ckpt)
     return model, cfg, card
+
+
+def check_finite(state_dict: dict, path: object) -> None:
+    """Every floating-point tensor finite, or a UserError naming the file and the tensor."""
+    for k, v in state_dict.items():
+        if isinstance(v, torch.Tensor) and v.is_floating_point() and not bool(torch.isfinite(v).all()):
+            bad = int((~torch.isfinite(v)).sum())
+            raise field_error(path, k, f"{bad} of {v.numel()} values", "not finite (NaN or inf)")
 
 
 def read_card(ckpt: Path) -> dict:
     p = Path(ckpt) / CARD_JSON
     if not p.is_file():
         return {}
-    try:
-        return json.loads(p.read_text())
-    except json.JSONDecodeError as e:
-        raise UserError(f"{p}: not valid JSON: {e.msg}") from None
+    card = read_json(p, "model card")
+    if not isinstance(card, dict):
+        raise field_error(p, "<top>", card, "a model card is a JSON object")
+    return card
 
 
 def save_state(out: Path, state: dict) -> None:
@@ -78,11 +94,55 @@ def save_state(out: Path, state: dict) -> None:
     write_bytes_atomic(out / STATE_FILE, buf.getvalue())
 
 
+STATE_KEYS = ("model", "optimizer", "update", "elapsed_s", "best", "best_val", "history", "config")
+
+
 def load_state(out: Path) -> dict | None:
     p = out / STATE_FILE
     if not p.is_file():
         return None
-    return torch.load(p, weights_only=True, map_location="cpu")
+    data = read_bytes(p, "trainer state", MAX_WEIGHTS_BYTES)
+    try:
+        state = torch.load(io.BytesIO(data), weights_only=True, map_location="cpu")
+    except Exception as e:  # truncated zip, a pickle of other things: torch raises many kinds
+        raise UserError(f"{p}: not a trainer state (truncated?): "
+                        f"{' '.join(str(e).split())[:120]}") from None
+    if not isinstance(state, dict) or any(k not in state for k in STATE_KEYS):
+        raise UserError(f"{p}: not a trainer state (expected the keys {', '.join(STATE_KEYS)})")
+    if not isinstance(state["model"], dict):
+        raise field_error(p, "model", type(state["model"]).__name__, "must be a state dict")
+    check_finite(state["model"], p)
+    return state
+
+
+def open_run(out: Path, resume: bool, force: bool) -> dict | None:
+    """The trainer state to resume from (None: a new run), after the checks of `--out`:
+    `--resume` needs a state; a new run into a directory holding files needs `--force`
+    (those files are then replaced as a set, not mixed with the new ones)."""
+    if out.exists() and not out.is_dir():
+        raise UserError(f"--out: {out}: exists and is not a directory")
+    if resume:
+        state = load_state(out)
+        if state is None:
+            raise UserError(f"--resume: {out}: holds no trainer state ({STATE_FILE}) to resume; "
+                            "train without --resume to start a new run")
+        return state
+    if (out / STATE_FILE).exists() and not force:
+        raise UserError(f"{out}: holds a training run already; pass --resume to continue "
+                        f"it, --force to replace it, or choose another --out")
+    if out.is_dir() and any(out.iterdir()) and not force:
+        raise UserError(f"--out: {out}: holds files this training did not make (a checkpoint "
+                        "from elsewhere?); pass --force to replace them, or choose another --out")
+    return None
+
+
+def check_loss(loss: torch.Tensor, update: int, lr: float, out: Path) -> None:
+    """Stops a run whose loss is NaN or inf: the next weights would be garbage, and the last
+    checkpoint written is the last good one."""
+    if not bool(torch.isfinite(loss)):
+        raise UserError(f"{out}: training stopped at update {update}: the loss is {float(loss.detach())} "
+                        f"(not finite) at learning rate {lr:g}; lower the learning rate or check "
+                        "the data; the checkpoint keeps the last finite weights")
 
 
 def write_history(out: Path, rows: Sequence[dict], fields: Sequence[str]) -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 
+from ttp_drake.cli_types import COUNT, SEED, THREADS, int_in
 from ttp_drake.scene.models import MODELS_DIR
 
 SETTINGS = ("seen", "unseen_preferences", "more_objects", "dynamic")
@@ -17,17 +18,20 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--data", help="directory of sessions (ttp-drake generate --out); imitation only")
     p.add_argument("--out", required=True, help="checkpoint directory to write")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoint's trainer state")
+    p.add_argument("--force", action="store_true",
+                   help="start a new run even if --out holds files (a checkpoint made elsewhere, or "
+                        "another run); they are replaced as a set")
     p.add_argument("--config", help="YAML with model: and train: sections (default: the paper's sizes "
                                     "and recipe); with --algorithm reinforce, model: and reinforce:")
     p.add_argument("--preferences", metavar="FILE", help="with --algorithm reinforce: the preferences to "
                    "train on (default: the paper's seven training preferences)")
     p.add_argument("--generate", metavar="PREFERENCES", help="first generate fresh expert sessions for "
                    "these preferences into --data (as `ttp-drake generate`), then train")
-    p.add_argument("--sessions-per-preference", type=int, default=20, help="with --generate")
-    p.add_argument("--dynamic-sessions-per-preference", type=int, default=0,
+    p.add_argument("--sessions-per-preference", type=COUNT, default=20, help="with --generate")
+    p.add_argument("--dynamic-sessions-per-preference", type=int_in(0), default=0,
                    help="with --generate: also this many dynamic-setting sessions, into DATA/dynamic")
-    p.add_argument("--seed", type=int, default=0, help="with --generate: the generator's seed")
-    p.add_argument("--workers", type=int, default=1, help="with --generate: generator processes")
+    p.add_argument("--seed", type=SEED, default=0, help="with --generate: the generator's seed")
+    p.add_argument("--workers", type=THREADS, default=1, help="with --generate: generator processes")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
@@ -35,10 +39,10 @@ def add_evaluate_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--checkpoint", default=str(MODELS_DIR / "ttp"), help="checkpoint directory")
     p.add_argument("--setting", choices=SETTINGS, required=True)
     p.add_argument("--preferences", help="preference YAML to evaluate instead of the setting's own")
-    p.add_argument("--num-preferences", type=int, default=20,
+    p.add_argument("--num-preferences", type=COUNT, default=20,
                    help="how many of the setting's preferences (ignored with --preferences)")
-    p.add_argument("--episodes", type=int, default=5, help="episodes per preference")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--episodes", type=COUNT, default=5, help="episodes per preference")
+    p.add_argument("--seed", type=SEED, default=0)
     p.add_argument("--json", metavar="OUT", help="write the report as one JSON object")
     p.add_argument("--baselines", action="store_true",
                    help="also roll out the expert, random-feasible, GNN-IL and GNN-RL policies")
@@ -48,5 +52,5 @@ def add_evaluate_arguments(p: argparse.ArgumentParser) -> None:
                    help="GNN-RL checkpoint for --baselines (skipped if absent)")
     p.add_argument("--update-card", action="store_true",
                    help="record the results in the checkpoint's card.json and card.md")
-    p.add_argument("--threads", type=int, default=1, help="torch threads")
+    p.add_argument("--threads", type=THREADS, default=1, help="torch threads")
     p.add_argument("--no-progress", action="store_true")

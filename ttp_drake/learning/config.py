@@ -22,8 +22,9 @@ from typing import Any
 
 import yaml
 
-from ttp_drake.errors import UserError, field_error
+from ttp_drake.errors import UserError, field_error, short
 from ttp_drake.io import read_yaml
+from ttp_drake.validate import number_in
 
 CHOICES: dict[str, tuple[str, ...]] = {
     "kind": ("ttp", "gnn"),
@@ -36,6 +37,32 @@ CHOICES: dict[str, tuple[str, ...]] = {
     "val_split": ("auto", "preferences", "sessions"),
     "pick_target": ("category", "instance"),
 }
+
+
+# Ranges of the numeric fields (any section), in interval notation. A value outside is a
+# typo or cannot train (dropout 2, no heads, a learning rate of 1e9).
+_SIZES = ("category_dim", "pose_dim", "temporal_dim", "marker_dim", "ff_dim", "max_timestep",
+          "num_slots", "gnn_hidden", "num_preferences")
+_COUNTS = ("category_bands", "pose_bands", "num_layers", "num_heads", "slot_iters", "gnn_layers")
+RANGES: dict[str, str] = {
+    **{k: "[1, 4096]" for k in _SIZES}, **{k: "[1, 64]" for k in _COUNTS},
+    "dropout": "[0, 1)", "lr": "(0, 10]", "momentum": "[0, 1)", "dampening": "[0, 1]",
+    "weight_decay": "[0, 1]", "lr_decay": "(0, 1]", "lr_decay_every": "[1, 1e9]",
+    "grad_clip": "[0, 1e6]", "batch_pairs": "[1, 4096]", "decisions_per_pair": "[1, 4096]",
+    "max_updates": "[0, 1e9]", "max_minutes": "[0, 1e6]", "val_every": "[1, 1e9]",
+    "val_pairs": "[1, 1e6]", "patience": "[1, 1e9]", "val_fraction": "[0, 0.9]",
+    "seed": "[0, 4294967295]", "threads": "[1, 1024]",
+    "episodes_per_update": "[2, 4096]",  # the baseline is a mean over the other episodes
+    "group_size": "[1, 4096]", "gamma": "(0, 1]", "entropy_coef": "[0, 100]",
+    "done_bonus": "[0, 100]", "min_dishes": "[1, 35]", "max_dishes": "[1, 35]",
+    "dynamic_fraction": "[0, 1]", "val_episodes": "[1, 1e6]",
+}
+
+
+def _interval(text: str) -> tuple[float, float, bool, bool]:
+    """"(0, 1]" -> (0.0, 1.0, True, False): low, high, low excluded, high excluded."""
+    lo, hi = (float(x) for x in text[1:-1].split(","))
+    return lo, hi, text[0] == "(", text[-1] == ")"
 
 
 @dataclass
@@ -167,8 +194,8 @@ def _check_fields(cls, data: Any, source: str, section: str):
             raise field_error(source, f"{section}.{k}", v, f"must be {t.__name__}")
         if k in CHOICES and v not in CHOICES[k]:
             raise field_error(source, f"{section}.{k}", v, f"must be one of {', '.join(CHOICES[k])}")
-        if t in (int, float) and v < 0:
-            raise field_error(source, f"{section}.{k}", v, "must not be negative")
+        if t in (int, float):
+            number_in(source, f"{section}.{k}", v, *_interval(RANGES.get(k, "[0, inf]")))
         kwargs[k] = v
     return cls(**kwargs)
 
@@ -178,7 +205,7 @@ def _sections(data: Any, source: str, allowed: tuple[str, ...], hint: str = "") 
     if data is None:
         data = {}
     if not isinstance(data, dict):
-        raise UserError(f"{source}: expected a mapping with keys {', '.join(allowed)}; got {data!r}")
+        raise UserError(f"{source}: expected a mapping with keys {', '.join(allowed)}; got {short(data)}")
     for k in data:
         if k not in allowed:
             raise field_error(source, str(k), data[k],
@@ -194,11 +221,7 @@ def _sections(data: Any, source: str, allowed: tuple[str, ...], hint: str = "") 
 def from_dict(data: Any, source: str = "<config>") -> Config:
     s = _sections(data, source, ("model", "train"),
                   "; a reinforce: section is for `ttp-drake train --algorithm reinforce`")
-    train = s["train"]
-    for k in ("batch_pairs", "decisions_per_pair", "val_every", "lr_decay_every", "threads"):
-        if getattr(train, k) < 1:
-            raise field_error(source, f"train.{k}", getattr(train, k), "must be at least 1")
-    return Config(s["model"], train)
+    return Config(s["model"], s["train"])
 
 
 def rl_from_dict(data: Any, source: str = "<config>") -> RLConfig:
@@ -211,22 +234,12 @@ def rl_from_dict(data: Any, source: str = "<config>") -> RLConfig:
     r = s["reinforce"]
     if s["model"].kind != "gnn":
         raise field_error(source, "model.kind", s["model"].kind, "reinforce trains the gnn baseline only")
-    for k in ("episodes_per_update", "min_dishes", "val_every", "val_episodes", "threads"):
-        if getattr(r, k) < 1:
-            raise field_error(source, f"reinforce.{k}", getattr(r, k), "must be at least 1")
-    if r.episodes_per_update < 2:
-        raise field_error(source, "reinforce.episodes_per_update", r.episodes_per_update,
-                          "must be at least 2 (the baseline is a mean over other episodes)")
     if r.group_size < 1 or r.episodes_per_update % max(r.group_size, 1):
         raise field_error(source, "reinforce.group_size", r.group_size,
                           f"must be at least 1 and divide episodes_per_update ({r.episodes_per_update})")
     if not r.min_dishes <= r.max_dishes <= 35:
         raise field_error(source, "reinforce.max_dishes", r.max_dishes,
                           f"must be between min_dishes ({r.min_dishes}) and 35")
-    if not 0.0 < r.gamma <= 1.0:
-        raise field_error(source, "reinforce.gamma", r.gamma, "must be in (0, 1]")
-    if r.dynamic_fraction > 1.0:
-        raise field_error(source, "reinforce.dynamic_fraction", r.dynamic_fraction, "must be in [0, 1]")
     return RLConfig(s["model"], r)
 
 

@@ -306,6 +306,11 @@ def evaluate(checkpoint: str | Path, setting: str, preferences_file: str | None 
 
 
 def run(args) -> int:
+    from ttp_drake.outputs import check_outputs
+
+    check_outputs({"--json": args.json},
+                  {"--checkpoint": args.checkpoint, "--preferences": args.preferences,
+                   "--gnn-checkpoint": args.gnn_checkpoint, "--gnn-rl-checkpoint": args.gnn_rl_checkpoint})
     torch.set_num_threads(args.threads)
     rep = evaluate(args.checkpoint, args.setting, args.preferences, args.num_preferences, args.episodes,
                    args.seed, args.baselines, args.gnn_checkpoint, not args.no_progress,

@@ -60,6 +60,7 @@ from ttp_drake.learning.evaluate import LearnedPolicy
 from ttp_drake.learning.model import build
 from ttp_drake.learning.tensors import collate, pick_seq, place_seq
 from ttp_drake.learning.train import command_line, limit_reached, make_optimizer
+from ttp_drake.outputs import check_outputs, staged_dir, writer_lock
 from ttp_drake.task import preferences as prefs_mod
 from ttp_drake.task.policy import Decision, History, Prompt, RandomFeasiblePolicy
 from ttp_drake.task.preferences import Preference
@@ -308,14 +309,13 @@ class ReinforceTrainer:
     command: str = ""
     config_given: bool = True
     preferences_given: bool = False
+    force: bool = False  # a new run may replace the files of `out`
     history: list[dict] = field(default_factory=list)
 
     def _setup(self) -> None:
         self.out = Path(self.out)
-        state = ck.load_state(self.out) if self.resume else None
-        if not self.resume and (self.out / ck.STATE_FILE).exists():
-            raise UserError(f"{self.out}: holds a training run already; pass --resume to continue "
-                            f"it or choose another --out")
+        self._keep = self.resume  # the next write keeps `out`'s files (always, after the first)
+        state = ck.open_run(self.out, self.resume, self.force)
         if state is not None:
             if state.get("algorithm") != "reinforce":
                 raise UserError(f"{self.out / ck.STATE_FILE}: not a REINFORCE run (train it without "
@@ -380,6 +380,7 @@ class ReinforceTrainer:
             records = play(self._policy(np.random.default_rng([r.seed, self.update, 1])), specs, r.done_bonus)
         loss, stats = policy_gradient_loss(self.model, records, self.vocab, r.gamma, r.group_size,
                                            r.entropy_coef)
+        ck.check_loss(loss, self.update + 1, r.lr, self.out)
         self.opt.zero_grad(set_to_none=True)
         loss.backward()
         if r.grad_clip > 0:
@@ -402,7 +403,7 @@ class ReinforceTrainer:
         }
 
     def card(self) -> dict:
-        old = ck.read_card(self.out)
+        old = ck.read_card(self.out) if self._keep else {}
         r = self.cfg.reinforce
         names = sorted(self.vocab)
         shaping = (f"+{r.done_bonus} x (the fraction of the dishes rewarded) on the step that finishes "
@@ -431,12 +432,16 @@ class ReinforceTrainer:
         }
 
     def _write(self, improved: bool) -> None:
-        self.out.mkdir(parents=True, exist_ok=True)
-        if improved or not (self.out / ck.MODEL_FILE).exists():
-            ck.save_model(self.out, self.model)
-        ck.save_config(self.out, self.cfg)
-        ck.save_state(self.out, self._state())
-        ck.write_history(self.out, self.history, HISTORY_FIELDS)
+        with staged_dir(self.out, keep=self._keep) as d:  # readers see the old set or the new
+            self._write_files(d, improved)
+        self._keep = True
+
+    def _write_files(self, d: Path, improved: bool) -> None:
+        if improved or not (d / ck.MODEL_FILE).exists():
+            ck.save_model(d, self.model)
+        ck.save_config(d, self.cfg)
+        ck.save_state(d, self._state())
+        ck.write_history(d, self.history, HISTORY_FIELDS)
         fig, (a1, a2) = ck.subplots(2)
         u = [x["update"] for x in self.history]
         a1.plot(u, [x["train_reward_fraction"] for x in self.history], label="train (sampled)")
@@ -447,14 +452,13 @@ class ReinforceTrainer:
         a2.plot(u, [x["val_invalid_rate"] for x in self.history], label="val invalid action")
         a2.plot(u, [x["entropy"] for x in self.history], label="train entropy (nats)")
         a2.set_xlabel("update"), a2.legend()
-        ck.write_png(self.out / "curves.png", fig)
-        ck.write_card(self.out, self.card())
+        ck.write_png(d / "curves.png", fig)
+        ck.write_card(d, self.card())
 
     # ------------------------------------------------------------------ loop
     def run(self) -> dict:
         self._setup()
         r = self.cfg.reinforce
-        self.out.mkdir(parents=True, exist_ok=True)
         acc: dict[str, float] = {}
         n_acc = 0
         bar = tqdm(total=r.max_updates, initial=self.update, desc="reinforce", unit="update",
@@ -501,10 +505,14 @@ def run(args) -> int:
             raise UserError(f"{flag}: not used by --algorithm reinforce, which trains on its own "
                             "rollouts in the task domain (pass --preferences FILE instead)")
     cfg = config_mod.load_rl(args.config) if args.config else RLConfig()
-    res = ReinforceTrainer(Path(args.out), cfg, training_preferences(args.preferences), resume=args.resume,
-                           progress=not args.no_progress, command=command_line(),
-                           config_given=args.config is not None,
-                           preferences_given=args.preferences is not None).run()
+    check_outputs({"--out": args.out},
+                             {"--config": args.config, "--preferences": args.preferences},
+                             directories=("--out",))
+    with writer_lock(args.out):
+        res = ReinforceTrainer(Path(args.out), cfg, training_preferences(args.preferences),
+                               resume=args.resume, progress=not args.no_progress, command=command_line(),
+                               config_given=args.config is not None,
+                               preferences_given=args.preferences is not None, force=args.force).run()
     bv, rv = res["best_val"], res["random_val"]
     nan = float("nan")
     print(f"trained {res['updates']} updates in {res['elapsed_s']:.0f} s ({res['stop_reason']}); "

@@ -38,6 +38,7 @@ from ttp_drake.learning.data import (
     validation_pairs,
 )
 from ttp_drake.learning.model import build, set_loss
+from ttp_drake.outputs import check_outputs, staged_dir, writer_lock
 from ttp_drake.task import preferences as prefs_mod
 
 HISTORY_FIELDS = ("update", "epoch", "elapsed_s", "lr", "train_loss", "train_pick_acc",
@@ -116,7 +117,7 @@ class Trainer:
 
     def __init__(self, data_dir: str | Path, out_dir: str | Path, cfg: Config, resume: bool = False,
                  progress: bool = True, command: str | None = None, config_given: bool = True,
-                 on_validation=None, samples=None):
+                 on_validation=None, samples=None, force: bool = False):
         """`on_validation(trainer, row) -> bool`, if given, runs after every validation (the
         training benchmark's closed-loop checks); its time is not counted as training time;
         returning True stops the run."""
@@ -127,6 +128,8 @@ class Trainer:
         self.cfg = cfg
         self.config_given = config_given
         self.resume = resume
+        self.force = force  # a new run may replace the files of --out
+        self._keep = resume  # the next write keeps --out's files (always, after the first)
         self.progress = progress
         self.command = command or command_line()
         self.world = int(os.environ.get("WORLD_SIZE", "1"))
@@ -138,10 +141,7 @@ class Trainer:
         torch.set_num_threads(t.threads)
         if self.world > 1 and not dist.is_initialized():
             dist.init_process_group("gloo")
-        state = ck.load_state(self.out) if self.resume else None
-        if not self.resume and (self.out / ck.STATE_FILE).exists():
-            raise UserError(f"{self.out}: holds a training run already; pass --resume to continue "
-                            f"it or choose another --out")
+        state = ck.open_run(self.out, self.resume, self.force)
         if state is not None:  # a resumed run keeps the config it started with
             given = self.cfg.train
             self.cfg = config_mod.from_dict(state["config"], str(self.out / ck.STATE_FILE))
@@ -209,6 +209,7 @@ class Trainer:
         stats = batch_stats(logits, b)
         # Mean over this process's decisions; DDP averages over processes.
         loss = stats["loss_sum"] / stats["n"]
+        ck.check_loss(loss, self.update + 1, self.sched.get_last_lr()[0], self.out)
         self.opt.zero_grad(set_to_none=True)
         loss.backward()
         if self.cfg.train.grad_clip > 0:
@@ -231,7 +232,7 @@ class Trainer:
         }
 
     def card(self) -> dict:
-        old = ck.read_card(self.out)
+        old = ck.read_card(self.out) if self._keep else {}
         t = self.cfg.train
         card = {
             "name": self.out.name,
@@ -267,16 +268,17 @@ class Trainer:
     def _write(self, improved: bool) -> None:
         if self.rank != 0:
             return
-        self.out.mkdir(parents=True, exist_ok=True)
-        if improved or not (self.out / ck.MODEL_FILE).exists():
-            ck.save_model(self.out, self.model)
-        ck.save_config(self.out, self.cfg)
-        ck.save_state(self.out, self._state())
-        self._write_curves()
-        ck.write_card(self.out, self.card())
+        with staged_dir(self.out, keep=self._keep) as d:  # readers see the old set or the new
+            if improved or not (d / ck.MODEL_FILE).exists():
+                ck.save_model(d, self.model)
+            ck.save_config(d, self.cfg)
+            ck.save_state(d, self._state())
+            self._write_curves(d)
+            ck.write_card(d, self.card())
+        self._keep = True
 
-    def _write_curves(self) -> None:
-        ck.write_history(self.out, self.history, HISTORY_FIELDS)
+    def _write_curves(self, d: Path) -> None:
+        ck.write_history(d, self.history, HISTORY_FIELDS)
         fig, (a1, a2) = ck.subplots(2)
         u = [r["update"] for r in self.history]
         a1.plot(u, [r["train_loss"] for r in self.history], label="train")
@@ -286,14 +288,12 @@ class Trainer:
         a2.plot(u, [r["val_category_accuracy"] for r in self.history], label="val category")
         a2.plot(u, [r["val_place_accuracy"] for r in self.history], label="val place")
         a2.set_xlabel("update"), a2.set_ylabel("accuracy"), a2.set_ylim(0, 1.02), a2.legend()
-        ck.write_png(self.out / "curves.png", fig)
+        ck.write_png(d / "curves.png", fig)
 
     # ------------------------------------------------------------------ loop
     def run(self) -> dict:
         self._setup()
         t = self.cfg.train
-        if self.rank == 0:
-            self.out.mkdir(parents=True, exist_ok=True)
         acc = {"loss_sum": 0.0, "n": 0.0, "pick_hit": 0.0, "pick_n": 0.0}
         bar = tqdm(total=t.max_updates, initial=self.update, desc="training", unit="update",
                    disable=not self.progress or self.rank != 0, dynamic_ncols=True)
@@ -368,6 +368,15 @@ def run(args) -> int:
         raise UserError("--preferences: only for --algorithm reinforce (imitation trains on the "
                         "preferences of --data; --generate PREFERENCES makes that data)")
     cfg = load_config(args.config)
+    check_outputs({"--out": args.out}, {"--data": args.data, "--config": args.config,
+                                                   "--generate": args.generate}, directories=("--out",))
+    if int(os.environ.get("RANK", "0")) == 0:  # rank 0 writes; the lock is its
+        with writer_lock(args.out):
+            return _run(args, cfg)
+    return _run(args, cfg)
+
+
+def _run(args, cfg: Config) -> int:
     if getattr(args, "generate", None) and int(os.environ.get("WORLD_SIZE", "1")) > 1:
         raise UserError("--generate: run the generator before torchrun, not inside it")
     if getattr(args, "generate", None):
@@ -386,7 +395,7 @@ def run(args) -> int:
             print(f"{d.written} dynamic sessions generated into {d.out_dir} ({d.skipped} already there)")
 
     res = Trainer(args.data, args.out, cfg, resume=args.resume, progress=not args.no_progress,
-                  config_given=args.config is not None).run()
+                  config_given=args.config is not None, force=args.force).run()
     if int(os.environ.get("RANK", "0")) == 0:
         bv = res["best_val"]
         print(f"trained {res['updates']} updates in {res['elapsed_s']:.0f} s ({res['stop_reason']}); "

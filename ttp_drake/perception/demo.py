@@ -23,7 +23,6 @@ File format (JSON, written by `save_snapshots`):
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -35,6 +34,7 @@ from ttp_drake.task import layout
 from ttp_drake.task.categories import CATEGORY_NAMES
 from ttp_drake.task.layout import RACKS
 from ttp_drake.task.state import Action, Dish, InfeasibleAction, State
+from ttp_drake.validate import pose7
 
 FORMAT = "ttp-drake/snapshots"
 VERSION = 1
@@ -118,10 +118,7 @@ def load_snapshots(path: str | Path, min_count: int = 2) -> list[Snapshot]:
             if not isinstance(d, dict) or d.get("category") not in CATEGORY_NAMES:
                 raise field_error(path, f"{wd}.category", d.get("category") if isinstance(d, dict) else d,
                                   f"unknown category (known: {', '.join(CATEGORY_NAMES)})")
-            pose = d.get("pose_W")
-            if not isinstance(pose, list) or len(pose) != 7 or \
-                    not all(isinstance(v, (int, float)) for v in pose):
-                raise field_error(path, f"{wd}.pose_W", pose, "must be 7 numbers (xyz + wxyz)")
+            pose = pose7(path, f"{wd}.pose_W", d.get("pose_W"))
             if d.get("area") not in ("counter", "top", "bottom", "sink"):
                 raise field_error(path, f"{wd}.area", d.get("area"), "must be counter, top, bottom or sink")
             dishes.append(SeenDish(d["category"], np.asarray(pose, dtype=float), d["area"]))
@@ -236,13 +233,8 @@ def load_prompt(path: str | Path):
     from ttp_drake.task.session import Session
 
     path = Path(path)
-    try:
-        fmt = json.loads(path.read_text()).get("format")
-    except OSError as e:
-        raise UserError(f"{path}: cannot read the prompt: {e.strerror}") from None
-    except (json.JSONDecodeError, AttributeError):
-        raise UserError(f"{path}: not a JSON session or snapshots file") from None
-    if fmt == FORMAT:
+    data = read_json(path, "session or snapshots")
+    if isinstance(data, dict) and data.get("format") == FORMAT:
         states, actions = steps_from_snapshots(load_snapshots(path), str(path))
         return prompt_from_steps(states, actions, where=str(path))
     return prompt_from_session(Session.load(path), str(path))

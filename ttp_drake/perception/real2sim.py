@@ -25,9 +25,13 @@ from pathlib import Path
 import numpy as np
 
 from ttp_drake.errors import UserError, field_error
-from ttp_drake.io import write_text_atomic
+from ttp_drake.io import read_checked_yaml_text, write_text_atomic
+from ttp_drake.validate import number_in
 
 AREAS: tuple[str, ...] = ("counter", "top", "bottom", "sink")
+MAX_COORD_M = 100.0  # of a calibration point or an offset: beyond, a unit or a typo
+MIN_SPREAD_M = 0.01  # calibration points closer than this in x or y fit no scale
+MIN_SCALE = 1e-3  # of a map's scale (and 1 / MIN_SCALE at most): millimetres for metres
 
 
 def design_matrix(hw_xz: np.ndarray) -> np.ndarray:
@@ -148,15 +152,8 @@ class Real2SimMaps:
 
     @staticmethod
     def load(path: str | Path) -> "Real2SimMaps":
-        from pydrake.common.yaml import yaml_load_typed
-
         path = Path(path)
-        if not path.is_file():
-            raise UserError(f"{path}: no such real-to-sim map file")
-        try:
-            maps = yaml_load_typed(schema=Real2SimMaps, filename=str(path))
-        except RuntimeError as e:
-            raise UserError(f"{path}: {e}") from None
+        maps = _load_typed(path, Real2SimMaps, "real-to-sim map")
         for name, m in maps.areas.items():
             if name not in AREAS:
                 raise field_error(path, "areas", name, f"unknown work area (known: {', '.join(AREAS)})")
@@ -167,8 +164,12 @@ class Real2SimMaps:
             if not np.allclose(A[2], [0, 0, 1]) or A[0, 1] != 0 or A[1, 0] != 0:
                 raise field_error(path, f"areas.{name}.A", A.tolist(),
                                   "must be [[a_x, 0, t_x], [0, a_z, t_z], [0, 0, 1]]")
-            if abs(A[0, 0]) < 1e-9 or abs(A[1, 1]) < 1e-9:
-                raise field_error(path, f"areas.{name}.A", A.tolist(), "a scale is zero")
+            for i in (0, 1):
+                if not MIN_SCALE <= abs(A[i, i]) <= 1 / MIN_SCALE:
+                    raise field_error(path, f"areas.{name}.A[{i}][{i}]", A[i, i],
+                                      f"a scale must be in [{MIN_SCALE}, {1 / MIN_SCALE:g}] (sign either)")
+                number_in(path, f"areas.{name}.A[{i}][2]", A[i, 2], -MAX_COORD_M, MAX_COORD_M)
+            _check_heights(path, f"areas.{name}.heights", m.heights)
             hw = [e.hw for e in m.heights]
             if len(set(hw)) != len(hw):
                 raise field_error(path, f"areas.{name}.heights", hw, "repeated hardware heights")
@@ -201,16 +202,27 @@ class Residuals:
     max_m: float
 
 
-def load_points(path: str | Path) -> CalibrationPoints:
+def _load_typed(path: Path, schema, what: str):
+    """A dataclass from a YAML file read and checked by `io` (pydrake's schema loader: a
+    misspelt key or a wrong type is an error naming it)."""
     from pydrake.common.yaml import yaml_load_typed
 
-    path = Path(path)
-    if not path.is_file():
-        raise UserError(f"{path}: no such calibration points file")
+    text = read_checked_yaml_text(path, what)
     try:
-        pts = yaml_load_typed(schema=CalibrationPoints, filename=str(path))
-    except RuntimeError as e:
-        raise UserError(f"{path}: {e}") from None
+        return yaml_load_typed(schema=schema, data=text)
+    except Exception as e:  # RuntimeError from Drake, ValueError from numpy on ragged rows
+        raise UserError(f"{path}: not a {what} file: {' '.join(str(e).split())[:200]}") from None
+
+
+def _check_heights(path: Path, where: str, heights: list[HeightEntry]) -> None:
+    for j, e in enumerate(heights):
+        number_in(path, f"{where}[{j}].hw", e.hw, -MAX_COORD_M, MAX_COORD_M)
+        number_in(path, f"{where}[{j}].sim", e.sim, -MAX_COORD_M, MAX_COORD_M)
+
+
+def load_points(path: str | Path) -> CalibrationPoints:
+    path = Path(path)
+    pts = _load_typed(path, CalibrationPoints, "calibration points")
     if not pts.areas:
         raise field_error(path, "areas", {}, "no work areas")
     for name, a in pts.areas.items():
@@ -221,16 +233,27 @@ def load_points(path: str | Path) -> CalibrationPoints:
             if v.ndim != 2 or v.shape[1] != 2:
                 raise field_error(path, f"areas.{name}.{key}", v.tolist(),
                                   "must be a list of [x, y] pairs")
+            if np.abs(v).max(initial=0.0) > MAX_COORD_M:
+                raise field_error(path, f"areas.{name}.{key}", v.tolist(),
+                                  f"coordinates must be within {MAX_COORD_M} m")
+        _check_heights(path, f"areas.{name}.heights", a.heights)
         if len(a.hw) != len(a.sim):
             raise field_error(path, f"areas.{name}.sim", f"{len(a.sim)} points",
                               f"must match the {len(a.hw)} hardware points")
         hw = np.asarray(a.hw, dtype=float).reshape(-1, 2)
-        if len(hw) < 2 or np.ptp(hw[:, 0]) <= 0 or np.ptp(hw[:, 1]) <= 0:
+        if len(hw) < 2 or np.ptp(hw[:, 0]) < MIN_SPREAD_M or np.ptp(hw[:, 1]) < MIN_SPREAD_M:
             raise field_error(path, f"areas.{name}.hw", hw.tolist(),
-                              "need two or more points differing in x and in y")
+                              f"need two or more points differing by {MIN_SPREAD_M} m or more "
+                              "in x and in y")
         heights = [e.hw for e in a.heights]
         if len(set(heights)) != len(heights):
             raise field_error(path, f"areas.{name}.heights", heights, "repeated hardware heights")
+        A = fit_work_area(a.hw, a.sim)
+        for i in (0, 1):
+            if not MIN_SCALE <= abs(A[i, i]) <= 1 / MIN_SCALE:
+                raise field_error(path, f"areas.{name}.sim", np.asarray(a.sim).tolist(),
+                                  f"the fitted scale {A[i, i]:.4g} is no real-to-sim map (expected "
+                                  "near 1); check the points' units and order")
     return pts
 
 

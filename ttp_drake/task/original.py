@@ -14,14 +14,14 @@ re-place a dish inside a pulled-out rack (the originals do); our rules allow tha
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 
-from ttp_drake.errors import UserError, field_error
+from ttp_drake.errors import UserError, field_error, short
+from ttp_drake.io import read_json
 from ttp_drake.task.categories import ORIGINAL_OBJECT_PREFIX
 from ttp_drake.task.preferences import make
-from ttp_drake.task.session import Session, Step
+from ttp_drake.task.session import Session, Step, from_json
 from ttp_drake.task.state import Action, Dish, InfeasibleAction, State
 
 _TOGGLE = {"toggle-0": "bottom", "toggle-1": "door", "toggle-2": "top"}
@@ -54,14 +54,19 @@ def category_of(object_name: str, where: str) -> str:
 def import_session(path: str | Path) -> Session:
     path = Path(path)
     try:
-        data = json.loads(path.read_text())["session"]
-        pref_d = data["preference"]
-        actions = data["userActions"]
-        keyframe0 = data["keyframes"][0]
-    except (OSError, json.JSONDecodeError) as e:
-        raise UserError(f"{path}: cannot read original session: {e}") from None
-    except (KeyError, IndexError, TypeError) as e:
-        raise UserError(f"{path}: not an original session file: missing {e}") from None
+        session = _import(path, read_json(path, "original session"))
+    except (KeyError, IndexError, TypeError, ValueError, AttributeError) as e:
+        # The authors' format has no schema: a missing or mistyped field shows up here.
+        raise UserError(f"{path}: not an original session file: {type(e).__name__} "
+                        f"{short(e.args[0] if e.args else '')}") from None
+    return from_json(session.to_json(), str(path))  # the record's own checks (finite, unit poses)
+
+
+def _import(path: Path, raw) -> Session:
+    data = raw["session"]
+    pref_d = data["preference"]
+    actions = data["userActions"]
+    keyframe0 = data["keyframes"][0]
     where = str(path)
     pref = make(
         "top" if pref_d["load_top_rack_first"] else "bottom",
@@ -125,21 +130,24 @@ def import_session(path: str | Path) -> Session:
 
 def import_dir(src: str | Path, out: str | Path) -> list[Path]:
     """Import every `*.json` under `src` (recursively), writing records under `out`."""
+    from ttp_drake.outputs import check_outputs
+
     src, out = Path(src), Path(out)
+    if not src.is_dir():
+        raise UserError(f"{src}: not a directory of original session files")
     files = sorted(p for p in src.rglob("*.json") if _looks_original(p))
     if not files:
         raise UserError(f"{src}: no original session files found")
-    written = []
-    for f in files:
-        rel = f.relative_to(src)
-        written.append(import_session(f).save(out / rel))
-    return written
+    targets = [out / f.relative_to(src) for f in files]
+    check_outputs({"--out": out}, {"SRC_DIR": src}, directories=("--out",))
+    sessions = [import_session(f) for f in files]  # all are read before anything is written
+    return [s.save(t) for s, t in zip(sessions, targets)]
 
 
 def _looks_original(p: Path) -> bool:
     try:
-        with p.open() as fh:
+        with p.open("rb") as fh:
             head = fh.read(200)
     except OSError:
         return False
-    return '"session"' in head
+    return b'"session"' in head

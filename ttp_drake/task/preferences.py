@@ -31,7 +31,7 @@ from pathlib import Path
 
 import yaml
 
-from ttp_drake.errors import UserError, field_error
+from ttp_drake.errors import UserError, field_error, short
 from ttp_drake.io import read_yaml
 from ttp_drake.task.categories import CATEGORY_NAMES
 
@@ -96,7 +96,7 @@ def make(first_rack: str, top, bottom, name: str | None = None) -> Preference:
 def from_dict(d: object, source: str = "<preference>") -> Preference:
     """Validate one preference mapping; errors name the source, the key and the value."""
     if not isinstance(d, dict):
-        raise UserError(f"{source}: expected a mapping with keys {', '.join(_KEYS)}, got {d!r}")
+        raise UserError(f"{source}: expected a mapping with keys {', '.join(_KEYS)}, got {short(d)}")
     for k in d:
         if k not in _KEYS:
             raise field_error(source, str(k), d[k], f"unknown key (allowed: {', '.join(_KEYS)})")
@@ -113,7 +113,7 @@ def from_dict(d: object, source: str = "<preference>") -> Preference:
         if not isinstance(v, list):
             raise field_error(source, k, v, "must be a list of categories")
         for c in v:
-            if c not in CATEGORY_NAMES:
+            if not isinstance(c, str) or c not in CATEGORY_NAMES:
                 raise field_error(
                     source, k, c, f"unknown category (known: {', '.join(CATEGORY_NAMES)})"
                 )
@@ -121,8 +121,8 @@ def from_dict(d: object, source: str = "<preference>") -> Preference:
                 raise field_error(source, k, c, f"repeated category (already in {seen[c]})")
             seen[c] = k
     name = d.get("name")
-    if name is not None and not isinstance(name, str):
-        raise field_error(source, "name", name, "must be a string")
+    if name is not None and (not isinstance(name, str) or len(name) > 200 or not name.isprintable()):
+        raise field_error(source, "name", name, "must be a one-line string of at most 200 characters")
     return make(d["first_rack"], d["top"] or [], d["bottom"] or [], name)
 
 

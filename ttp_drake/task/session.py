@@ -15,14 +15,16 @@ from pathlib import Path
 
 import numpy as np
 
-from ttp_drake.errors import UserError, field_error
+from ttp_drake.errors import UserError, field_error, short
 from ttp_drake.io import read_json, write_json_atomic
+from ttp_drake.task import layout
 from ttp_drake.task import preferences as prefs_mod
 from ttp_drake.task.categories import CATEGORY_NAMES
 from ttp_drake.task.episode import MAX_STEPS, Episode
 from ttp_drake.task.expert import expert_action
 from ttp_drake.task.preferences import Preference
 from ttp_drake.task.state import Action, Dish, InfeasibleAction, State
+from ttp_drake.validate import integer_in, pose7
 
 FORMAT = "ttp-drake/session"
 VERSION = 1
@@ -73,9 +75,9 @@ class Session:
 
 def _require(d: dict, key: str, types, where: str):
     if not isinstance(d, dict):
-        raise UserError(f"{where}: expected an object, got {d!r}")
+        raise UserError(f"{where}: expected an object, got {short(d)}")
     if key not in d:
-        raise UserError(f"{where}: missing field {key!r}")
+        raise UserError(f"{where}: missing field {short(key)}")
     v = d[key]
     if not isinstance(v, types) or (isinstance(v, bool) and bool not in np.atleast_1d(types)):
         raise field_error(where, key, v, f"expected {getattr(types, '__name__', types)}")
@@ -84,7 +86,7 @@ def _require(d: dict, key: str, types, where: str):
 
 def _state_from_json(d: object, where: str) -> State:
     if not isinstance(d, dict):
-        raise UserError(f"{where}: expected a state object, got {d!r}")
+        raise UserError(f"{where}: expected a state object, got {short(d)}")
     door = _require(d, "door_open", bool, where)
     rack_out = _require(d, "rack_out", dict, where)
     for r in ("top", "bottom"):
@@ -100,18 +102,21 @@ def _state_from_json(d: object, where: str) -> State:
         loc = _require(dd, "location", str, w)
         if loc not in ("counter", "top", "bottom", "sink"):
             raise field_error(w, "location", loc, "must be counter, top, bottom or sink")
-        pose = _require(dd, "pose_counter", list, w)
-        if len(pose) != 7 or not all(isinstance(x, (int, float)) for x in pose):
-            raise field_error(w, "pose_counter", pose, "must be 7 numbers (xyz + wxyz)")
+        pose = pose7(w, "pose_counter", _require(dd, "pose_counter", list, w))
         cand = dd.get("candidate")
-        if loc in ("top", "bottom") and not isinstance(cand, int):
-            raise field_error(w, "candidate", cand, "a dish in a rack needs its candidate index")
+        if loc in ("top", "bottom"):
+            n = len(layout.candidates(loc, cat))
+            if isinstance(cand, bool) or not isinstance(cand, int) or not 0 <= cand < n:
+                raise field_error(w, "candidate", cand,
+                                  f"a {cat} in the {loc} rack needs its candidate index, 0..{n - 1}")
+        elif cand is not None:
+            raise field_error(w, "candidate", cand, f"must be null for a dish on the {loc}")
         dishes.append(
             Dish(
                 id=_require(dd, "id", int, w),
                 category=cat,
                 location=loc,
-                pose_counter=tuple(float(x) for x in pose),
+                pose_counter=pose,
                 candidate=cand,
                 visible=_require(dd, "visible", bool, w),
             )
@@ -172,8 +177,18 @@ def from_json(data: object, where: str = "<session>") -> Session:
                           _action_from_json(_require(s, "action", dict, w), f"{w}.action")))
     final = _state_from_json(data.get("final_state"), f"{where}: final_state")
     seed = data.get("seed")
-    names = {int(k): str(v) for k, v in (data.get("dish_names") or {}).items()}
-    session = Session(setting, pref, initial, steps, final, seed, str(data.get("source", "")), names)
+    if seed is not None:
+        integer_in(where, "seed", seed, 0, 2**63 - 1)
+    source = data.get("source", "")
+    if not isinstance(source, str):
+        raise field_error(where, "source", source, "must be a string")
+    names = data.get("dish_names") or {}
+    ids = {d.id for d in initial.dishes}
+    if not isinstance(names, dict) or not all(
+            isinstance(v, str) and k.isdigit() and int(k) in ids for k, v in names.items()):
+        raise field_error(where, "dish_names", names, "must map dish ids to names")
+    names = {int(k): v for k, v in names.items()}
+    session = Session(setting, pref, initial, steps, final, seed, source, names)
     _replay_check(session, where)
     return session
 
