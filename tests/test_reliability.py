@@ -18,7 +18,8 @@ from ttp_drake import cli, outputs
 from ttp_drake.errors import UserError
 from ttp_drake.io import parse_yaml, read_json, read_yaml, write_bytes_atomic
 from ttp_drake.learning import checkpoint as ck
-from ttp_drake.task import preferences
+from ttp_drake.task import layout, preferences
+from ttp_drake.task.categories import category
 from ttp_drake.task.generate import generate
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -89,24 +90,27 @@ def test_scenario_duplicate_block_and_impossible_scenes(tmp_path):
         return p
 
     cup = "  - category: cup\n    X_WO: {{translation: [{}, {}, {}]}}\n"
+    c = layout.COUNTER
+    x, y = (c.x_min + c.x_max) / 2, (c.y_min + c.y_max) / 2
+    z = layout.COUNTER_TOP_Z_M + category("cup").half_extents_m[2]  # resting on the counter
     cases = {  # scene -> what the error says
-        cup.format(0.35, 0.45, 0.505) + cup.format(0.36, 0.45, 0.505): "inside the cup of dishes[0]",
-        cup.format(0.35, 0.45, 0.30): "inside the counter",
-        cup.format(1000.0, 0.45, 0.505): "outside the kitchen",
-        cup.format(-0.9, -1.0, 0.01): "below the floor",
-        cup.format(0.35, 0.45, ".nan"): "not a finite number",
+        cup.format(x, y, z) + cup.format(x + 0.01, y, z): "inside the cup of dishes[0]",
+        cup.format(x, y, z - 0.2): "inside the counter",
+        cup.format(1000.0, y, z): "outside the kitchen",
+        cup.format(-1.0, 1.5, 0.01): "below the floor",
+        cup.format(x, y, ".nan"): "not a finite number",
     }
     for dishes, why in cases.items():
         with pytest.raises(UserError, match=re.escape(why)) as e:
             load_scenario(scene(dishes))
         assert "dishes[" in str(e.value) and str(p) in str(e.value)
-    ok = scene(cup.format(0.35, 0.45, 0.505))
+    ok = scene(cup.format(x, y, z))
     assert len(load_scenario(ok).dishes) == 1
     for extra, field in [("  plant: {time_step: 10}\n", "plant.time_step"),
                          ("  random_dishes: {count: 35, seed: 0}\n", "random_dishes.count"),
                          ("  random_dishes: {count: 2, seed: -1}\n", "random_dishes.seed")]:
         with pytest.raises(UserError, match=field):
-            load_scenario(scene(cup.format(0.35, 0.45, 0.505), extra))
+            load_scenario(scene(cup.format(x, y, z), extra))
 
 
 def test_camera_clipping_near_beyond_far(tmp_path):
