@@ -232,6 +232,13 @@ def test_second_writer_is_refused(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+def test_generate_while_another_writes_there_exits_2(tmp_path, capsys):
+    out = tmp_path / "g"
+    with outputs.writer_lock(out):
+        err = _cli(capsys, "generate", "--out", str(out), "--sessions-per-preference", "1", "--workers", "1")
+    assert "another ttp-drake command is writing" in err and not list(out.glob("*/sess_*.json"))
+
+
 # ----------------------------------------------------------------------------- resume
 def test_generate_refuses_other_arguments_and_redoes_damaged_files(tmp_path):
     prefs = list(preferences.training(1))
@@ -309,3 +316,46 @@ def test_nonfinite_or_truncated_weights_are_refused(data, tmp_path):
     with pytest.raises(UserError, match="not a trainer state"):
         ck.load_state(ckpt)
     assert os.listdir(tmp_path) == ["ck"]
+
+
+# ----------------------------------------------------------------------------- determinism
+def test_ransac_plane_recovers_the_plane_and_is_deterministic():
+    import numpy as np
+
+    from ttp_drake.perception.segmentation import ransac_plane
+
+    rng = np.random.default_rng(3)
+    xy = rng.uniform(-0.5, 0.5, (3000, 2))
+    n_true = np.array([0.05, -0.03, 1.0]) / np.linalg.norm([0.05, -0.03, 1.0])
+    z = (0.45 - n_true[0] * xy[:, 0] - n_true[1] * xy[:, 1]) / n_true[2]  # n.p = 0.45
+    pts = np.r_[np.c_[xy, z + rng.normal(0, 0.001, len(z))], rng.uniform(-0.5, 0.8, (2000, 3))]
+    runs = [ransac_plane(pts, 0.004, 200, np.random.default_rng(0)) for _ in range(3)]
+    n, d, inl = runs[0]
+    n, d = (n, d) if n[2] > 0 else (-n, -d)
+    assert np.allclose(n, n_true, atol=2e-3) and d == pytest.approx(-0.45, abs=1e-3)
+    assert inl[:3000].mean() > 0.99 and inl[3000:].mean() < 0.05
+    for n2, d2, inl2 in runs[1:]:
+        assert np.array_equal(n2, runs[0][0]) and d2 == runs[0][1] and np.array_equal(inl2, inl)
+
+
+def test_detection_is_the_same_on_every_run_of_the_same_cloud():
+    """Was not: open3d's RANSAC gave another support plane each call (so 1200 or 1202 points
+    for the same cup, poses 0.4 mm apart), whatever its seed and OMP_NUM_THREADS."""
+    import numpy as np
+
+    from ttp_drake.perception.fusion import voxel_downsample
+    from ttp_drake.perception.objects import detect
+    from ttp_drake.perception.synthetic import SynthDish, scene_cloud
+
+    c = layout.COUNTER
+    x, y = (c.x_min + c.x_max) / 2, (c.y_min + c.y_max) / 2
+    top = layout.COUNTER_TOP_Z_M
+    truth = [SynthDish(name, (x + dx, y, top + category(name).half_extents_m[2]), yaw)
+             for name, dx, yaw in (("big_plate", -0.15, 0.0), ("cup", 0.12, 0.5))]
+    cloud = voxel_downsample(scene_cloud(truth, spacing_m=0.004, seed=1, noise_m=0.002), 0.004)
+    runs = [detect(cloud) for _ in range(4)]
+    first = [(d.category, d.points, d.pose_W.tolist()) for d in runs[0].detections]
+    assert sorted(c for c, _, _ in first) == ["big_plate", "cup"]
+    for r in runs[1:]:
+        assert [(d.category, d.points, d.pose_W.tolist()) for d in r.detections] == first
+    assert np.isfinite(np.array([p for _, _, p in first])).all()

@@ -1,7 +1,9 @@
 """Segmentation: support planes out, the rest clustered, clusters split and filtered.
 
-- Support planes: in each work area, RANSAC (open3d `segment_plane`) finds the dominant
-  plane; it is accepted as the support when it is horizontal (normal within
+- Support planes: in each work area, RANSAC (`ransac_plane`, seeded numpy: open3d's
+  `segment_plane` gave another plane from run to run on the same cloud, whatever the seed
+  and the threads, and with it other points above the plane) finds the dominant
+  plane, refitted to its inliers; it is accepted as the support when it is horizontal (normal within
   `max_tilt_deg` of z) and lies within `max_offset_m` of the area's known support height
   (a big plate's flat base is a plane too, but not at the counter's height). Its inliers
   and everything below it (plus the threshold) are removed. Without an accepted plane the
@@ -85,28 +87,51 @@ def _o3d_cloud(xyz: np.ndarray):
     return pc
 
 
+def ransac_plane(xyz: np.ndarray, threshold_m: float, iterations: int, rng: np.random.Generator
+                 ) -> tuple[np.ndarray, float, np.ndarray]:
+    """(unit normal n, offset d, inlier mask) of the plane n.p + d = 0 with the most points
+    within `threshold_m`: `iterations` planes through 3 random points (ties: the first),
+    then the least-squares plane of its inliers, twice. Deterministic for a given `rng` state."""
+    xyz = np.asarray(xyz, dtype=float).reshape(-1, 3)
+    tri = xyz[rng.integers(0, len(xyz), size=(iterations, 3))]
+    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    norm = np.linalg.norm(n, axis=1)
+    ok = norm > 1e-12  # three points on a line span no plane
+    n, tri = n[ok] / norm[ok, None], tri[ok]
+    if len(n) == 0:
+        return np.array([0.0, 0.0, 1.0]), -float(np.median(xyz[:, 2])), np.zeros(len(xyz), bool)
+    d = -np.einsum("ij,ij->i", n, tri[:, 0])
+    counts = (np.abs(xyz @ n.T + d) <= threshold_m).sum(axis=0)
+    best = int(np.argmax(counts))
+    inliers = np.abs(xyz @ n[best] + d[best]) <= threshold_m
+    normal, offset = n[best], float(d[best])
+    for _ in range(2):  # refit: the normal is the direction of least spread of the inliers
+        pts = xyz[inliers]
+        if len(pts) < 3:
+            break
+        centre = pts.mean(axis=0)
+        normal = np.linalg.svd(pts - centre, full_matrices=False)[2][-1]
+        offset = -float(normal @ centre)
+        inliers = np.abs(xyz @ normal + offset) <= threshold_m
+    return normal, offset, inliers
+
+
 def fit_support_plane(xyz: np.ndarray, known_z_m: float, cfg: SegmentationConfig = SegmentationConfig()
                       ) -> tuple[np.ndarray, np.ndarray | None, float]:
     """RANSAC for the support plane near `known_z_m`.
 
     Returns (keep mask: points above the support, plane normal or None, support height)."""
-    import open3d as o3d
-
     xyz = np.asarray(xyz, dtype=float).reshape(-1, 3)
     normal, z0 = None, known_z_m
     if len(xyz) >= 3:
-        o3d.utility.random.seed(cfg.seed)
         # Only points near the known height vote, so a dish's flat base cannot win.
         near = np.abs(xyz[:, 2] - known_z_m) <= cfg.max_offset_m
         if near.sum() >= 50:
             voters = xyz[near]
+            rng = np.random.default_rng(cfg.seed)
             if len(voters) > cfg.plane_max_voters:  # a plane needs few points; RANSAC time grows with them
-                rng = np.random.default_rng(cfg.seed)
                 voters = voters[rng.choice(len(voters), cfg.plane_max_voters, replace=False)]
-            (a, b, c, d), _inl = _o3d_cloud(voters).segment_plane(
-                cfg.plane_threshold_m, 3, cfg.plane_iterations)
-            scale = np.linalg.norm([a, b, c])
-            n, d = np.array([a, b, c]) / scale, d / scale
+            n, d, _inl = ransac_plane(voters, cfg.plane_threshold_m, cfg.plane_iterations, rng)
             if n[2] < 0:
                 n, d = -n, -d
             if n[2] >= np.cos(np.radians(cfg.max_tilt_deg)):
