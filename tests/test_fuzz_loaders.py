@@ -177,3 +177,53 @@ def test_fuzz_checkpoint_directory(member):
             _fails_cleanly(lambda p: load_model(p.parent), ck / member, named=str(ck))
 
     run()
+
+
+def test_fuzz_original_session(original_sessions):
+    from ttp_drake.task.original import import_session
+
+    _fuzz(import_session, min(original_sessions.rglob("sess_*.json"), key=lambda p: p.stat().st_size))
+
+
+def test_fuzz_trainer_state(tmp_path):
+    """A trainer state (a torch zip of tensors and plain values) mutated: its bytes flipped,
+    cut or extended; `torch.load(weights_only=True)` errors of every kind become one line."""
+    import io
+
+    import torch
+
+    from ttp_drake.learning import checkpoint as ck
+
+    state = {"model": {"w": torch.ones(4)}, "optimizer": {}, "update": 3, "elapsed_s": 1.0,
+             "best": 0.5, "best_val": {}, "history": [], "config": {}}
+    buf = io.BytesIO()
+    torch.save(state, buf)
+    (tmp_path / ck.STATE_FILE).write_bytes(buf.getvalue())
+    assert ck.load_state(tmp_path)["update"] == 3
+
+    @FUZZ
+    @given(st.binary(max_size=64), st.integers(0, len(buf.getvalue())), st.integers(0, 64))
+    def run(junk: bytes, at: int, cut: int):
+        data = buf.getvalue()
+        blob = data[:at] + junk + data[at + cut:]
+        with tempfile.TemporaryDirectory() as d:
+            (Path(d) / ck.STATE_FILE).write_bytes(blob)
+            _fails_cleanly(lambda p: ck.load_state(p.parent), Path(d) / ck.STATE_FILE)
+
+    run()
+
+
+def test_fuzz_generator_record(tmp_path):
+    """What `generate` finds in its output directory (its record of seed, setting and
+    preferences) mutated: it resumes, or refuses in one line; never a traceback."""
+    from ttp_drake.task import preferences
+    from ttp_drake.task.generate import MANIFEST, check_resume, generate
+
+    prefs = list(preferences.training(1))
+    generate(tmp_path / "g", prefs, 1, "full", 0, workers=1, progress=False)
+    src = tmp_path / "g" / MANIFEST
+
+    def resume(p: Path):
+        check_resume(p.parent, prefs, "full", 0)
+
+    _fuzz(resume, src)

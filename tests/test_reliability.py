@@ -54,8 +54,10 @@ def test_duplicate_keys_nonfinite_numbers_and_alias_bombs(tmp_path):
         preferences.load(p)
     with pytest.raises(UserError, match=r"line 1: a\.b\[1\]: \.nan: not a finite number"):
         parse_yaml("a: {b: [1, .nan]}", "f", "test")
-    with pytest.raises(UserError, match="1e999: not a finite number"):
-        parse_yaml("a: 1e999", "f", "test")
+    for text in ("a: 1e999", "a: !!float nan", "a: -inf"):  # yaml-cpp, !!float, bare words
+        with pytest.raises(UserError, match="a: .*: not a finite number"):
+            parse_yaml(text, "f", "test")
+    assert parse_yaml("a: '1e999'\nb: 1:30.5", "f", "test") == {"a": "1e999", "b": 90.5}
     # 381 bytes that expand to 9^9 values: refused by the count, in well under a second.
     bomb = "a: &a [x,x,x,x,x,x,x,x,x]\n" + "".join(
         f"{c}: &{c} [{', '.join(['*' + p] * 9)}]\n" for p, c in zip("abcdefgh", "bcdefghi"))
@@ -247,11 +249,11 @@ def test_generate_refuses_other_arguments_and_redoes_damaged_files(tmp_path):
     assert (r.written, r.skipped) == (2, 0)
     manifest = json.loads((out / "generate.json").read_text())
     assert manifest["seed"] == 0 and manifest["setting"] == "full"
-    for kwargs, what in [(dict(seed=1), "another seed"), (dict(setting="dynamic"), "another setting")]:
+    for kwargs, what in [(dict(seed=1), "with another seed"), (dict(setting="dynamic"), "another setting")]:
         args = dict(setting="full", seed=0) | kwargs
         with pytest.raises(UserError, match=what):
             generate(out, prefs, 2, args["setting"], args["seed"], workers=1, progress=False)
-    with pytest.raises(UserError, match="another preferences"):
+    with pytest.raises(UserError, match="generate.json: preferences: 1 preferences"):
         generate(out, list(preferences.training(2)), 2, "full", 0, workers=1, progress=False)
     files = sorted(out.glob("*/sess_*.json"))
     intact = files[1].read_bytes()

@@ -106,15 +106,22 @@ def read_json(path: str | os.PathLike, what: str, max_bytes: int = MAX_TEXT_BYTE
 
 
 _NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
+_NON_FINITE_WORDS = (".inf", ".nan", "inf", "nan", "infinity")
+_FLOAT_TAG = "tag:yaml.org,2002:float"
 
 
-def _plain_float(value: str) -> float | None:
-    """The number a plain YAML scalar reads as (YAML 1.1 or 1.2, as PyYAML or yaml-cpp read
-    it), or None if it is not one."""
-    s = value.replace("_", "")
-    if s.lower().lstrip("+-") in (".inf", ".nan"):
+def _scalar_float(node) -> float | None:
+    """The number a YAML scalar reads as, by PyYAML (its float tag, implicit or `!!float`) or
+    by yaml-cpp for Drake (`1e999`, `nan`), or None if it is not one."""
+    s = (node.value or "").replace("_", "")
+    if s.lower().lstrip("+-") in _NON_FINITE_WORDS and (node.style is None or node.tag == _FLOAT_TAG):
         return math.nan
-    return float(s) if _NUMBER.fullmatch(s) else None
+    if node.tag == _FLOAT_TAG or (node.style is None and _NUMBER.fullmatch(s)):
+        try:
+            return float(s)
+        except ValueError:  # sexagesimal 1:30.5, finite
+            return None
+    return None
 
 
 def _check_yaml_tree(root, path: object, what: str) -> None:
@@ -144,7 +151,7 @@ def _check_yaml_tree(root, path: object, what: str) -> None:
         elif isinstance(node, yaml.SequenceNode):
             for i, v in enumerate(node.value):
                 n += visit(v, f"{where}[{i}]", depth + 1)
-        elif node.style is None and not math.isfinite(_plain_float(node.value or "") or 0.0):
+        elif not math.isfinite(_scalar_float(node) or 0.0):
             raise UserError(f"{path}: line {line}: {where or '<top>'}: {node.value[:40]}: "
                             "not a finite number")
         if n > MAX_YAML_NODES:

@@ -92,10 +92,12 @@ def run_perceive(args) -> int:
     if args.snapshot:
         from pathlib import Path
 
+        from ttp_drake.outputs import writer_lock
         from ttp_drake.perception.demo import load_snapshots, save_snapshots, snapshot_from_perceived
 
-        old = load_snapshots(args.snapshot, min_count=0) if Path(args.snapshot).exists() else []
-        save_snapshots(args.snapshot, old + [snapshot_from_perceived(perceived)])
+        with writer_lock(args.snapshot):  # read, append, write: one perceive at a time
+            old = load_snapshots(args.snapshot, min_count=0) if Path(args.snapshot).exists() else []
+            save_snapshots(args.snapshot, old + [snapshot_from_perceived(perceived)])
         print(f"snapshot {len(old)} appended to {args.snapshot}")
     if args.json:
         write_json_atomic(args.json, {

@@ -51,10 +51,13 @@ def run_simulate(args) -> int:
 
     check_outputs({"--json": args.json, "--record": args.record},
                   {"--scenario": args.scenario, "--prompt": args.prompt, "--checkpoint": args.checkpoint})
-    if args.images:
-        check_outputs({"--images": args.images}, {"--scenario": args.scenario, "--prompt": args.prompt,
-                                                  "--checkpoint": args.checkpoint}, ("--images",))
     scenario = load_scenario(args.scenario, args.scenario_name)
+    if args.images:
+        from pathlib import Path
+
+        check_outputs({f"--images {c.name}_{kind}.png": Path(args.images) / f"{c.name}_{kind}.png"
+                       for c in scenario.cameras for kind in ("rgb", "depth")},
+                      {"--scenario": args.scenario, "--prompt": args.prompt, "--checkpoint": args.checkpoint})
     meshcat = make_meshcat() if (args.meshcat or args.record) else None
     t0 = time.perf_counter()
     if args.prompt:

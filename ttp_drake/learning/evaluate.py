@@ -328,11 +328,14 @@ def run(args) -> int:
         write_json_atomic(args.json, rep)
         print(f"report written to {args.json}")
     if args.update_card:
-        card = ck.read_card(Path(args.checkpoint))
-        card.setdefault("evaluations", {})[args.setting] = {
-            "command": rep["command"], "policies": rep["policies"],
-            "num_preferences": rep["num_preferences"],
-            "episodes_per_preference": rep["episodes_per_preference"]}
-        ck.write_card(Path(args.checkpoint), card)
+        from ttp_drake.outputs import staged_dir, writer_lock
+
+        with writer_lock(args.checkpoint), staged_dir(args.checkpoint) as d:  # card.json and .md as one
+            card = ck.read_card(Path(args.checkpoint))
+            card.setdefault("evaluations", {})[args.setting] = {
+                "command": rep["command"], "policies": rep["policies"],
+                "num_preferences": rep["num_preferences"],
+                "episodes_per_preference": rep["episodes_per_preference"]}
+            ck.write_card(d, card)
         print(f"card updated: {Path(args.checkpoint) / ck.CARD_MD}")
     return 0

@@ -369,7 +369,9 @@ def run(args) -> int:
                         "preferences of --data; --generate PREFERENCES makes that data)")
     cfg = load_config(args.config)
     check_outputs({"--out": args.out}, {"--data": args.data, "--config": args.config,
-                                                   "--generate": args.generate}, directories=("--out",))
+                                        "--generate": args.generate}, directories=("--out",))
+    if args.generate:  # the generator writes DATA/preferences.yaml
+        check_outputs({"--data": Path(args.data) / "preferences.yaml"}, {"--generate": args.generate})
     if int(os.environ.get("RANK", "0")) == 0:  # rank 0 writes; the lock is its
         with writer_lock(args.out):
             return _run(args, cfg)

@@ -101,8 +101,8 @@ def check_resume(out_dir: Path, prefs: list[Preference], setting: str, seed: int
             if have.get(key) != want[key]:
                 shown = (f"{len(have.get(key) or [])} preferences" if key == "preferences"
                          else short(have.get(key)))
-                raise UserError(f"{out_dir}: was generated with another {key} ({shown}); "
-                                f"choose another --out, or pass --fresh to replace its sessions")
+                raise UserError(f"{m}: {key}: {shown}: this directory was generated with another "
+                                f"{key}; choose another --out, or pass --fresh to replace its sessions")
     elif (out_dir / "preferences.yaml").exists():
         old = [p.canonical_name for p in prefs_mod.load(out_dir / "preferences.yaml")]
         if old != want["preferences"]:
