@@ -61,3 +61,23 @@ default:
     hand_period_s: 0.05
     hand_speed_m_s: 0.05
     realsense_serials: ["REPLACE-camera0-serial", "REPLACE-camera1-serial", "REPLACE-camera2-serial"]
+    robot: panda          # panda or fr3: the joint limits the envelope and franky use
+    interface: franky     # franky (libfranka's protocol), or lcm (a drake-franka-driver bus)
+    lcm_url: ""           # for interface: lcm (empty: LCM's default udpm:// bus)
+    # Per-motion dynamics factors, multiplied by relative_dynamics_factor above.
+    motion_factors: {stream: 1.0, stop: 1.0, home: 0.5}
+    # Every target is checked against this before it is sent (ttp_drake/hardware/envelope.py).
+    safety:
+      position_margin_rad: 0.05    # off each end of every joint's range
+      dynamics_margin: 0.1         # of each velocity/acceleration/jerk limit, never used
+      tracking_error_rad: 0.15     # measured vs target: the arm is stopped
+      fault_timeout_s: 0.05        # no new robot state this long: connection lost
+      watchdog_s: 0.5              # the diagram not ticking the driver this long: stop motion
+      collision_torque_Nm: [20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0]
+      collision_force_N: [30.0, 30.0, 30.0, 30.0, 30.0, 30.0]
+      # World frame (the robot's base at (0, 0, 0.45)): the elbow, wrist, hand and TCP of
+      # every target stay inside the workspace and out of the keep-out boxes.
+      workspace: {name: workspace, min_m: [-0.55, -0.95, 0.07], max_m: [1.15, 1.20, 1.40]}
+      keep_out:
+      - {name: counter, min_m: [-0.45, 0.32, 0.0], max_m: [0.75, 1.15, 0.44]}
+      - {name: dishwasher_base, min_m: [0.72, -0.31, 0.0], max_m: [1.32, 0.31, 0.08]}

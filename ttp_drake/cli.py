@@ -57,7 +57,7 @@ def main(argv: list[str] | None = None) -> int:
         return int(args.run(args) or 0)
     except UserError as e:
         print(f"ttp-drake: {_one_line(e)}", file=sys.stderr)
-        return 2
+        return getattr(e, "exit_code", 2)  # a stopped robot: 128 + the signal, or 2
     except OSError as e:  # a path the user gave: missing, a directory, not writable
         where = f"{e.filename}: " if e.filename is not None else ""
         print(f"ttp-drake: {_one_line(where + (e.strerror or str(e)))}", file=sys.stderr)

@@ -30,6 +30,7 @@ from pydrake.multibody.plant import MultibodyPlantConfig
 from pydrake.systems.sensors import CameraConfig
 
 from ttp_drake.errors import UserError, field_error, short
+from ttp_drake.hardware.config import MotionFactors, SafetySettings, validate_driver
 from ttp_drake.io import check_yaml_text, read_checked_yaml_text
 from ttp_drake.scene import panda
 from ttp_drake.task import layout
@@ -87,6 +88,11 @@ class HardwareDriver:
     hand_period_s: float = 0.05
     hand_speed_m_s: float = 0.05
     realsense_serials: list[str] = field(default_factory=list)  # one per camera, in order
+    robot: str = "panda"  # panda or fr3: which joint limits (ttp_drake.hardware.limits)
+    interface: str = "franky"  # franky (libfranka's protocol) or lcm (drake-franka-driver)
+    lcm_url: str = ""  # the LCM bus for `interface: lcm` (empty: LCM's default)
+    safety: SafetySettings = field(default_factory=SafetySettings)
+    motion_factors: MotionFactors = field(default_factory=MotionFactors)
 
 
 @dataclass
@@ -321,6 +327,7 @@ def _check_driver(d: HardwareDriver, n_cameras: int, where: str) -> None:
     for key in ("arm_period_s", "hand_period_s"):
         number_in(where, f"driver.{key}", getattr(d, key), 0.0, 1.0, lo_open=True)
     number_in(where, "driver.hand_speed_m_s", d.hand_speed_m_s, 0.0, 1.0, lo_open=True)
+    validate_driver(d, where)
 
 
 # Solid boxes of the kitchen a dish may stand on but not be inside: (name, x/y box, top z).

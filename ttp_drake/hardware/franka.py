@@ -1,11 +1,23 @@
-"""Franka Panda arm and hand drivers over franky (libfranka's network protocol).
+"""Franka arm and hand drivers over franky (libfranka's network protocol).
 
-The arm driver streams joint targets as asynchronous franky `JointMotion`s: a new motion
-takes over the running one seamlessly, so a target that changes every period is tracked.
-The hand driver opens with `move` and closes with `grasp` at a force limit (like the
-simulated hand, whose squeeze is set by the effort limit, not the position error).
-Both sample the robot's state at a fixed period into discrete state, so the outputs are
-what was measured at the last period, in simulated and in wall-clock time alike.
+The arm driver streams the controller's joint targets as franky joint waypoints that carry
+the target's velocity too (a finite difference of the stream), each taking over the running
+motion seamlessly, so the arm follows the plan instead of stopping at every target. Before
+a target is sent, the safety envelope (`hardware.envelope`) checks it; a target outside is
+never sent. From its first target on, the arm is kept in control (holding its last target),
+so its state is the control loop's, read without a network round trip.
+
+Faults are found at every period (10 ms): an exception of the motion thread
+(`poll_motion`), errors the robot reports, a robot state that stopped advancing (a frozen or
+killed connection, `safety.fault_timeout_s`), a measured velocity or tracking error outside
+the envelope. Each one stops every arm (`hardware.stopping`) and raises a one-line
+`FrankaError`. A watchdog thread stops the arm when the diagram has not ticked the driver for
+`safety.watchdog_s` (an exception elsewhere, Ctrl-C in a notebook); the next tick resumes.
+`recover()` (`recover_from_errors`) is only called when asked.
+
+The hand driver reads the gripper's width on a thread of its own, so a slow or dead hand
+never blocks the diagram; it opens with `move` and closes with `grasp` at a force limit
+(like the simulated hand, whose squeeze is set by the effort limit, not the position error).
 
 Connecting is separate (`connect`), so tests hand the drivers a robot served on loopback by
 franky-sim; a real robot's address comes from the scenario (Franka's usual 172.16.0.2).
@@ -13,37 +25,40 @@ franky-sim; a real robot's address comes from the scenario (Franka's usual 172.1
 
 from __future__ import annotations
 
+import threading
+import time
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from ttp_drake.errors import UserError
-from ttp_drake.scene import panda
+from ttp_drake.hardware import stopping
+from ttp_drake.hardware.config import MotionFactors, SafetySettings
+from ttp_drake.hardware.envelope import SafetyEnvelope
+from ttp_drake.hardware.limits import RobotLimits
+from ttp_drake.hardware.reader import LatestReading
+from ttp_drake.hardware.stopping import FrankaError, one_line
 
 HAND_MAX_WIDTH_M = 0.08
-
-
-class FrankaError(UserError):
-    """The robot is unreachable, reported an error or was sent a bad target: the run stops
-    and says why in one line."""
-
-
-def check_joint_targets(q: np.ndarray, margin_rad: float = 0.0) -> np.ndarray:
-    """The targets as a (7,) array, or FrankaError naming the first joint outside its limits."""
-    q = np.asarray(q, dtype=float).reshape(-1)
-    if q.shape != (7,) or not np.all(np.isfinite(q)):
-        raise FrankaError(f"panda.position: expected 7 finite joint targets, got {q.tolist()}")
-    lo, hi = np.asarray(panda.Q_MIN) + margin_rad, np.asarray(panda.Q_MAX) - margin_rad
-    for j in range(7):
-        if not lo[j] <= q[j] <= hi[j]:
-            raise FrankaError(f"panda.position: joint {j + 1} target {q[j]:.4f} rad is outside "
-                              f"[{lo[j]:.4f}, {hi[j]:.4f}]")
-    return q
+STOP_TIMEOUT_S = 3.0  # the longest a stop motion is waited for
+# A new streamed motion at most this often, on the robot's clock: each takes over the running
+# one by planning anew, and a takeover every cycle or two keeps the arm from ever getting up
+# to speed (against franky-sim: 0.13 rad behind a 0.5 rad smoothstep at 10 ms, on par at 20).
+STREAM_INTERVAL_S = 0.02
 
 
 def needs_new_target(sent: np.ndarray | None, target: np.ndarray, tolerance: float) -> bool:
     return sent is None or float(np.max(np.abs(np.asarray(target) - sent))) > tolerance
+
+
+def stream_velocity(targets: list[np.ndarray], period_s: float, v_max: np.ndarray) -> np.ndarray:
+    """The velocity a streamed target carries: the stream's backward difference over the last
+    two periods (one period's step jumps where a new plan starts), within `v_max`."""
+    if len(targets) < 2:
+        return np.zeros(7)
+    k = min(len(targets) - 1, 2)
+    return np.clip((targets[-1] - targets[-1 - k]) / (k * period_s), -v_max, v_max)
 
 
 @dataclass
@@ -60,23 +75,59 @@ def hand_command(target_m: float, measured_m: float, tolerance_m: float = 0.001)
     return HandCommand("grasp" if target_m < measured_m else "move", target_m)
 
 
-def connect(hostname: str, relative_dynamics_factor: float = 0.1, realtime: bool = True):
-    """A connected (franky.Robot, franky.Gripper) pair. `realtime=False` is for simulators
+def connect(hostname: str, realtime: bool = True, with_gripper: bool = True):
+    """A connected (franky.Robot, franky.Gripper or None). `realtime=False` is for simulators
     and machines without a real-time kernel."""
     import franky
 
     try:
         cfg = franky.RealtimeConfig.Enforce if realtime else franky.RealtimeConfig.Ignore
         robot = franky.Robot(hostname, realtime_config=cfg)
-        robot.relative_dynamics_factor = relative_dynamics_factor
-        gripper = franky.Gripper(hostname)
+        gripper = franky.Gripper(hostname) if with_gripper else None
     except Exception as e:  # franky raises its own network/command exception types
-        raise FrankaError(f"cannot connect to the Franka at {hostname}: {e}") from e
+        raise FrankaError(f"cannot connect to the Franka at {hostname}: {one_line(e)}") from e
     return robot, gripper
+
+
+def configure(robot, limits: RobotLimits, safety: SafetySettings, relative_dynamics_factor: float) -> None:
+    """franky's limits from the robot model's (less the margin; never above what franky
+    allows), the global dynamics factor, and the collision reflexes' thresholds."""
+    keep = 1.0 - safety.dynamics_margin
+    _, _, v, a, j = limits.arrays()
+    try:
+        for lim, values in ((robot.joint_velocity_limit, v), (robot.joint_acceleration_limit, a),
+                            (robot.joint_jerk_limit, j)):
+            lim.set(np.minimum(keep * values, lim.max))
+        robot.relative_dynamics_factor = relative_dynamics_factor
+        robot.set_collision_behavior(safety.collision_torque_Nm, safety.collision_force_N)
+    except Exception as e:
+        raise FrankaError(f"cannot configure the Franka: {one_line(e)}") from e
+
+
+def move_to(robot, envelope: SafetyEnvelope, q, factor: float) -> None:
+    """One point-to-point joint motion (franky plans it within the limits), the target
+    checked by the envelope first; blocks until the arm is there. Stopped on Ctrl-C."""
+    import franky
+
+    q = envelope.check_position(q)
+    try:
+        robot.move(franky.JointMotion(q.tolist(), relative_dynamics_factor=factor), asynchronous=True)
+        while not robot.join_motion(0.05):
+            pass
+    except BaseException as e:
+        try:
+            robot.move(franky.JointStopMotion(), asynchronous=True)
+            robot.join_motion(STOP_TIMEOUT_S)
+        except Exception:
+            pass
+        raise FrankaError(f"the move to {np.round(q, 3).tolist()} failed: {one_line(e)}") from e
 
 
 class FrankaArmDriver(LeafSystem):
     """Sends joint targets to a Franka arm and reports its measured state.
+
+    With `robot=None` the driver is offline: the diagram can be built and drawn, and its
+    first update raises.
 
     .. pydrake_system::
 
@@ -89,15 +140,30 @@ class FrankaArmDriver(LeafSystem):
         - panda.state_estimated
     """
 
-    def __init__(self, robot, period_s: float = 0.01, tolerance_rad: float = 1e-4):
+    def __init__(self, robot, envelope: SafetyEnvelope, period_s: float = 0.01,
+                 factors: MotionFactors | None = None, q0=None, tolerance_rad: float = 1e-4):
         LeafSystem.__init__(self)
         self.set_name("franka_arm_driver")
-        self._robot = robot
+        self._robot, self._envelope, self._period = robot, envelope, period_s
+        self._factors = factors or MotionFactors()
+        self._safety = envelope.settings
         self._tolerance = tolerance_rad
+        self._lock = threading.RLock()
         self._sent: np.ndarray | None = None
+        self._sent_at: float | None = None  # the robot's clock when it was sent
+        self._stream: list[np.ndarray] = []
+        self._target_now: np.ndarray | None = None
+        self._cause: str | None = None  # why the arm was stopped (it stays stopped)
+        self._connection_lost = False
+        self._paused = False
+        self._last_tick = time.monotonic()
+        self._robot_time: float | None = None
+        self._robot_time_seen = time.monotonic()
+        self.stop_s: float | None = None  # how long the last stop motion took (reported)
         self._target = self.DeclareVectorInputPort("panda.position", 7)
-        q0 = np.asarray(robot.current_joint_state.position, dtype=float)
-        self._state = self.DeclareDiscreteState(np.concatenate([q0, np.zeros(7)]))
+        if robot is not None:
+            q0 = np.asarray(robot.current_joint_state.position, dtype=float)
+        self._state = self.DeclareDiscreteState(np.concatenate([np.asarray(q0, float), np.zeros(7)]))
         self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
         self.DeclareVectorOutputPort("panda.position_measured", 7,
                                      lambda c, o: o.SetFromVector(self._xv(c)[:7]),
@@ -108,30 +174,149 @@ class FrankaArmDriver(LeafSystem):
         self.DeclareVectorOutputPort("panda.state_estimated", 14,
                                      lambda c, o: o.SetFromVector(self._xv(c)),
                                      prerequisites_of_calc={self.xd_ticket()})
+        if robot is not None:
+            stopping.register(self)
+            threading.Thread(target=self._watchdog, name="franka-arm-watchdog", daemon=True).start()
+
+    @property
+    def robot(self):
+        return self._robot
+
+    @property
+    def cause(self) -> str | None:
+        """Why the arm was stopped, or None while it runs."""
+        return self._cause
 
     def _xv(self, context) -> np.ndarray:
         return context.get_discrete_state(self._state).get_value()
 
+    # --- the diagram's tick ---
+
     def _update(self, context, discrete_state) -> None:
+        if self._robot is None:
+            raise FrankaError("the hardware station was built offline (not connected to a robot)")
+        with self._lock:
+            self._last_tick = time.monotonic()
+            if self._cause is not None:
+                raise FrankaError(f"the arm was stopped: {self._cause}")
+            try:
+                q, v = self._measure()
+                self._envelope.check_measured(q, v, self._target_now)
+                if self._target.HasValue(context):
+                    self._send(self._target.Eval(context), q, context.get_time())
+            except FrankaError as e:  # the envelope's refusals too
+                self.stop(str(e))
+                raise
+            except Exception as e:  # franky's network, control and command exceptions
+                self.stop(one_line(e))
+                raise FrankaError(f"the Franka failed: {one_line(e)}") from e
+        discrete_state.get_mutable_vector(self._state).SetFromVector(np.concatenate([q, v]))
+
+    def _measure(self) -> tuple[np.ndarray, np.ndarray]:
+        """The robot's state; FrankaError on a motion error, a robot error or a stale state."""
+        if self._sent is not None:
+            self._robot.poll_motion()  # raises what the motion thread raised
+        st = self._robot.state
+        t = st.time.to_sec()
+        now = time.monotonic()
+        if t != self._robot_time:
+            self._robot_time, self._robot_time_seen = t, now
+        elif self._sent is not None and now - self._robot_time_seen > self._safety.fault_timeout_s:
+            self._connection_lost = True
+            raise FrankaError(f"no robot state for {1000 * (now - self._robot_time_seen):.0f} ms: "
+                              "the connection to the Franka is lost")
+        if self._robot.has_errors:
+            raise FrankaError(f"the Franka reports errors: {st.current_errors}")
+        return np.asarray(st.q, float).copy(), np.asarray(st.dq, float).copy()
+
+    def _send(self, target, q_measured: np.ndarray, t_s: float) -> None:
         import franky
 
-        if self._robot.has_errors:
-            raise FrankaError(f"the Franka reports errors: {self._robot.state.current_errors}")
-        if self._target.HasValue(context):
-            q = check_joint_targets(self._target.Eval(context))
-            if needs_new_target(self._sent, q, self._tolerance):
-                self._robot.move(franky.JointMotion(q.tolist(), return_when_finished=False),
-                                 asynchronous=True)
-                self._sent = q
-        js = self._robot.current_joint_state
-        discrete_state.get_mutable_vector(self._state).SetFromVector(
-            np.concatenate([np.asarray(js.position, float), np.asarray(js.velocity, float)]))
+        if self._sent is None or self._paused:
+            # The stream starts where the arm is: a first target further away than the tracking
+            # bound is no plan to follow.
+            gap = np.abs(np.asarray(target, float).reshape(-1)[:7] - q_measured)
+            if gap.shape == (7,) and np.max(gap) > self._safety.tracking_error_rad:
+                i = int(np.argmax(gap))
+                raise FrankaError(f"the first target is {gap[i]:.3f} rad from joint {i + 1}'s measured "
+                                  "position: a stream starts where the arm is (move it to the start "
+                                  "first, e.g. `ttp-drake hardware check --move-home`)")
+            self._envelope.reset()
+            self._stream = []
+        q = self._envelope.accept(target, t_s)
+        self._target_now = q
+        self._stream = self._stream[-2:] + [q]
+        due = self._sent_at is None or self._robot_time - self._sent_at >= STREAM_INTERVAL_S
+        if self._sent is None or self._paused or (due and needs_new_target(self._sent, q, self._tolerance)):
+            dq = stream_velocity(self._stream, self._period, self._envelope.v_stream)
+            waypoint = franky.JointWaypoint(franky.JointState(q, dq))
+            self._robot.move(franky.JointWaypointMotion([waypoint], self._factors.stream,
+                                                        return_when_finished=False),
+                             asynchronous=True)
+            self._sent, self._paused, self._sent_at = q, False, self._robot_time
+
+    # --- stopping ---
+
+    def stop(self, cause: str) -> None:
+        """Stop the arm with franky's stop motion (within the dynamics limits) and remember
+        why; the driver stays stopped. With the connection lost, the robot stops itself."""
+        import franky
+
+        with self._lock:
+            if self._cause is not None or self._robot is None:
+                return
+            self._cause = cause
+            if self._sent is None or self._connection_lost:
+                return
+            t0 = time.monotonic()
+            try:
+                if not self._robot.has_errors:  # with errors, the robot's reflex stopped it
+                    self._robot.move(franky.JointStopMotion(self._factors.stop), asynchronous=True)
+                    self._robot.join_motion(STOP_TIMEOUT_S)
+            except Exception:  # stopping anyway; the cause is what the user needs
+                pass
+            self.stop_s = time.monotonic() - t0
+            stopping.unregister(self)
+
+    def recover(self) -> bool:
+        """franky's `recover_from_errors` (only when asked: the user has seen the cause)."""
+        with self._lock:
+            ok = bool(self._robot.recover_from_errors())
+            if ok:
+                self._cause, self._sent, self._connection_lost = None, None, False
+                stopping.register(self)
+            return ok
+
+    def _pause(self) -> None:
+        import franky
+
+        with self._lock:
+            if self._cause is None and self._sent is not None and not self._paused:
+                try:
+                    self._robot.move(franky.JointStopMotion(self._factors.stop), asynchronous=True)
+                except Exception as e:
+                    self.stop(f"stop motion failed: {one_line(e)}")
+                self._paused = True
+
+    def _watchdog(self) -> None:
+        """Stops the arm when the diagram stops ticking the driver; ends with the driver."""
+        me = weakref.ref(self)
+        while True:
+            time.sleep(self._period)
+            d = me()
+            if d is None or d._cause is not None:
+                return
+            if time.monotonic() - d._last_tick > d._safety.watchdog_s:
+                d._pause()
+            del d
 
 
 class FrankaHandDriver(LeafSystem):
     """Drives the Franka hand to a width: opens with a move, closes with a force-limited grasp.
 
-    ``hand.state`` is [width, d width / dt], as the simulated station's.
+    ``hand.state`` is [width, d width / dt], as the simulated station's. The width is read on
+    a thread of its own; a width older than `timeout_s` (or a failed read) stops the arms and
+    raises.
 
     .. pydrake_system::
 
@@ -142,36 +327,60 @@ class FrankaHandDriver(LeafSystem):
         - hand.state
     """
 
-    def __init__(self, gripper, period_s: float = 0.05, speed_m_s: float = 0.05, force_N: float = 40.0):
+    def __init__(self, gripper, period_s: float = 0.05, speed_m_s: float = 0.05, force_N: float = 40.0,
+                 width0_m: float = HAND_MAX_WIDTH_M, timeout_s: float = 0.5):
         LeafSystem.__init__(self)
         self.set_name("franka_hand_driver")
         self._gripper, self._speed, self._force = gripper, speed_m_s, force_N
+        self._period, self._timeout = period_s, timeout_s
         self._pending = None
         self._last_target: float | None = None
+        self._width: LatestReading | None = None
         self._target = self.DeclareVectorInputPort("hand.position", BasicVector(1))
-        self._period = period_s
-        self._state = self.DeclareDiscreteState(np.array([float(gripper.width), 0.0]))
+        w0 = float(gripper.width) if gripper is not None else width0_m
+        self._state = self.DeclareDiscreteState(np.array([w0, 0.0]))
         self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
         self.DeclareVectorOutputPort(
             "hand.state", 2,
             lambda c, o: o.SetFromVector(c.get_discrete_state(self._state).get_value()),
             prerequisites_of_calc={self.xd_ticket()})
+        if gripper is not None:
+            def read() -> float:
+                time.sleep(period_s / 2)
+                return float(gripper.width)
+
+            self._width = LatestReading(read, period_s / 2, "franka-hand-reader", w0)
+            weakref.finalize(self, self._width.stop)
+
+    def _fault(self, cause: str) -> None:
+        stopping.stop_all(cause)
+        raise FrankaError(cause)
 
     def _update(self, context, discrete_state) -> None:
+        if self._gripper is None:
+            raise FrankaError("the hardware station was built offline (not connected to a hand)")
+        if self._width.error is not None:
+            self._fault(f"the Franka hand failed: {self._width.error}")
+        age = time.monotonic() - self._width.at
+        if age > self._timeout:
+            self._fault(f"no hand state for {1000 * age:.0f} ms: the connection to the hand is lost")
         prev = context.get_discrete_state(self._state).get_value()
-        width = float(self._gripper.width)
-        busy = self._pending is not None and not self._pending.wait(0)
-        if self._target.HasValue(context) and not busy:
-            target = float(self._target.Eval(context)[0])
-            cmd = None if self._last_target == target else hand_command(target, width)
-            if cmd is not None:
-                if cmd.kind == "move":
-                    self._pending = self._gripper.move_async(cmd.width_m, self._speed)
-                else:
-                    # Stop on whatever is between the fingers: epsilon_outer spans the stroke.
-                    self._pending = self._gripper.grasp_async(cmd.width_m, self._speed, self._force,
-                                                              epsilon_inner=0.005,
-                                                              epsilon_outer=HAND_MAX_WIDTH_M)
-            self._last_target = target
+        width = self._width.value
+        try:
+            busy = self._pending is not None and not self._pending.wait(0)
+            if self._target.HasValue(context) and not busy:
+                target = float(self._target.Eval(context)[0])
+                cmd = None if self._last_target == target else hand_command(target, width)
+                if cmd is not None:
+                    if cmd.kind == "move":
+                        self._pending = self._gripper.move_async(cmd.width_m, self._speed)
+                    else:
+                        # Stop on whatever is between the fingers: epsilon_outer spans the stroke.
+                        self._pending = self._gripper.grasp_async(
+                            cmd.width_m, self._speed, self._force, epsilon_inner=0.005,
+                            epsilon_outer=HAND_MAX_WIDTH_M)
+                self._last_target = target
+        except Exception as e:
+            self._fault(f"the Franka hand failed: {one_line(e)}")
         discrete_state.get_mutable_vector(self._state).SetFromVector(
             [width, (width - prev[0]) / self._period])

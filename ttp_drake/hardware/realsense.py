@@ -13,6 +13,8 @@ so the driver runs the same librealsense code path without a camera attached.
 
 from __future__ import annotations
 
+import weakref
+
 import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
@@ -20,6 +22,7 @@ from pydrake.systems.framework import LeafSystem
 from pydrake.systems.sensors import ImageDepth32F, ImageRgba8U
 
 from ttp_drake.errors import UserError
+from ttp_drake.hardware.reader import LatestReading
 
 
 class CameraError(UserError):
@@ -80,7 +83,19 @@ class RealCamera:
         return self._align.process(frames) if frames else None
 
 
+def connected_serials() -> list[str]:
+    """Serial numbers of the RealSense devices on this machine's USB."""
+    import pyrealsense2 as rs
+
+    return [d.get_info(rs.camera_info.serial_number) for d in rs.context().query_devices()]
+
+
 def open_camera(serial: str, width: int = 640, height: int = 480, fps: int = 30) -> RealCamera:
+    """A started camera; a serial that is not connected fails at once, listing those that are."""
+    serials = connected_serials()
+    if serial and serial not in serials:
+        raise CameraError(f"cannot start RealSense {serial}: not connected (connected: "
+                          f"{', '.join(serials) or 'none'})")
     return RealCamera(serial, width, height, fps)
 
 
@@ -148,9 +163,12 @@ class SoftwareCamera:
 
 
 class RealSenseCamera(LeafSystem):
-    """Polls one RealSense at `period_s` and holds its latest colour and depth images.
+    """Holds one RealSense's latest colour and depth images, sampled at `period_s`.
 
-    ``X_WB`` is the camera body's calibrated pose in the world (from the scenario).
+    The camera is polled, and its frames converted, on a thread of its own: the diagram's
+    update only takes the newest images, so no camera ever blocks the control loop.
+    ``X_WB`` is the camera body's calibrated pose in the world (from the scenario). With
+    `source=None` (a station built offline) the images stay blank.
 
     .. pydrake_system::
 
@@ -163,7 +181,8 @@ class RealSenseCamera(LeafSystem):
 
     def __init__(self, source, X_WB: RigidTransform, width: int, height: int, period_s: float = 1 / 30):
         LeafSystem.__init__(self)
-        self._source = source
+        self._source, self._period = source, period_s
+        self._latest: LatestReading | None = None
         self._rgb = self.DeclareAbstractState(AbstractValue.Make(ImageRgba8U(width, height)))
         self._depth = self.DeclareAbstractState(AbstractValue.Make(ImageDepth32F(width, height)))
         self.DeclarePeriodicUnrestrictedUpdateEvent(period_s, 0.0, self._poll)
@@ -177,10 +196,20 @@ class RealSenseCamera(LeafSystem):
             prerequisites_of_calc={self.abstract_state_ticket(self._depth)})
         self.DeclareAbstractOutputPort(
             "X_WB", lambda: AbstractValue.Make(RigidTransform()), lambda c, o: o.set_value(X_WB))
+        if source is not None:
+            def read():
+                frames = source.poll()
+                return None if frames is None else frames_to_images(frames, source.depth_scale_m)
+
+            self._latest = LatestReading(read, period_s / 4, "realsense-reader")
+            weakref.finalize(self, self._latest.stop)
 
     def _poll(self, context, state) -> None:
-        frames = self._source.poll()
-        if frames is not None:
-            rgb, depth = frames_to_images(frames, self._source.depth_scale_m)
-            state.get_mutable_abstract_state(self._rgb).set_value(rgb)
-            state.get_mutable_abstract_state(self._depth).set_value(depth)
+        if self._latest is None:
+            return
+        if self._latest.error is not None:
+            raise CameraError(f"{self.get_name()}: {self._latest.error}")
+        latest = self._latest.value
+        if latest is not None:
+            state.get_mutable_abstract_state(self._rgb).set_value(latest[0])
+            state.get_mutable_abstract_state(self._depth).set_value(latest[1])

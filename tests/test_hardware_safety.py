@@ -1,0 +1,268 @@
+"""Stop first, always, and the safety envelope: every check refusing to send, and every
+fault kind stopping the arm, against franky-sim run as a separate process on 127.0.0.1 (so it
+can be killed and frozen)."""
+
+import dataclasses
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from franky_sim_process import franky_sim_process
+
+from ttp_drake.hardware.config import Box, SafetySettings
+from ttp_drake.hardware.envelope import EnvelopeError, SafetyEnvelope
+from ttp_drake.hardware.limits import FR3, PANDA
+from ttp_drake.scenario import load_scenario
+from ttp_drake.scene import panda
+
+HOME = np.array(panda.HOME_Q)
+HARDWARE_YAML = Path(__file__).resolve().parents[1] / "diagrams" / "hardware.yaml"
+# the hand's TCP 5 cm above the floor, 0.40 m below the robot's base (inverse kinematics)
+Q_TCP_LOW = [-0.2323, 1.746, 0.0039, -1.406, -1.9525, 3.1289, -0.6344]
+# the hand's TCP at (0.30, 0.50, 0.40): inside the counter, 5 cm below its top
+Q_TCP_IN_COUNTER = [0.525, 0.899, 0.455, -1.934, -0.816, 2.639, -0.779]
+
+
+def _envelope(limits=PANDA, **settings):
+    return SafetyEnvelope(limits, SafetySettings(**settings), 0.01)
+
+
+def test_each_robot_model_has_its_own_joint_ranges():
+    q = HOME.copy()
+    q[5] = 0.2  # inside the Panda's joint 6 range, below the FR3's (0.5445 rad)
+    assert np.array_equal(_envelope(PANDA).check_position(q), q)
+    with pytest.raises(EnvelopeError, match=r"joint 6 target 0\.2000 rad is outside \[0\.5945, 4\.4669\] "
+                                            r"\(fr3 range less 0\.05 rad\)"):
+        _envelope(FR3).check_position(q)
+    q = HOME.copy()
+    q[3] = 0.1  # the Panda's joint 4 stays below -0.0698
+    with pytest.raises(EnvelopeError, match=r"joint 4 target 0\.1000 rad"):
+        _envelope(PANDA).check_position(q)
+    with pytest.raises(EnvelopeError, match="7 finite"):
+        _envelope().check_position([0.0] * 6)
+
+
+def test_the_position_margin_keeps_targets_off_the_stops():
+    q = HOME.copy()
+    q[0] = PANDA.q_max[0] - 0.02
+    _envelope(position_margin_rad=0.0).check_position(q)
+    with pytest.raises(EnvelopeError, match=r"joint 1 target 2\.8773 rad is outside \[-2\.8473, 2\.8473\]"):
+        _envelope(position_margin_rad=0.05).check_position(q)
+
+
+def test_a_target_below_the_workspace_is_refused_naming_the_point():
+    with pytest.raises(EnvelopeError, match=r"panda_hand_tcp at \(\+0\.35\d, [+-]0\.00\d, \+0\.05\d\) "
+                                            r"m would leave the workspace box"):
+        _envelope(position_margin_rad=0.0).check_position(Q_TCP_LOW)
+
+
+def test_a_target_inside_a_keep_out_box_is_refused_naming_the_box():
+    with pytest.raises(EnvelopeError, match=r"panda_hand_tcp at \(\+0\.299, \+0\.499, \+0\.401\) m would "
+                                            r"enter keep-out box 'counter'"):
+        _envelope().check_position(Q_TCP_IN_COUNTER)
+    # the same target with no keep-out box is inside the workspace
+    _envelope(keep_out=[]).check_position(Q_TCP_IN_COUNTER)
+    box = Box("shelf", [0.25, -0.1, 0.9], [0.35, 0.1, 0.95])  # around the home posture's TCP
+    with pytest.raises(EnvelopeError, match="panda_hand_tcp .* 'shelf'"):
+        _envelope(keep_out=[box]).check_position(HOME)
+
+
+def test_a_stream_faster_than_the_model_is_refused():
+    env = _envelope(PANDA)
+    env.reset(HOME)
+    for k in range(1, 5):  # 1.5 rad/s on joint 7: within the Panda's 2.61 (less 10 %)
+        env.accept(HOME + [0, 0, 0, 0, 0, 0, 0.015 * k])
+    env = _envelope(PANDA)
+    env.reset(HOME)
+    with pytest.raises(EnvelopeError, match=r"joint 1 target velocity \+2\.500 rad/s exceeds 1\.957 rad/s"):
+        for k in range(1, 5):
+            env.accept(HOME + [0.025 * k, 0, 0, 0, 0, 0, 0])
+    # at a dynamics factor of 0.2, franky would leave the arm behind a 0.5 rad/s stream
+    env = SafetyEnvelope(PANDA, SafetySettings(), 0.01, dynamics_factor=0.2)
+    env.reset(HOME)
+    with pytest.raises(EnvelopeError, match=r"joint 1 target velocity \+0\.500 rad/s exceeds 0\.391 rad/s "
+                                            r"\(panda limit less margin, times dynamics factor 0\.2\)"):
+        for k in range(1, 5):
+            env.accept(HOME + [0.005 * k, 0, 0, 0, 0, 0, 0])
+    # FR3's joint 5 is faster than the Panda's
+    env = _envelope(FR3)
+    env.reset(HOME)
+    for k in range(1, 5):
+        env.accept(HOME + [0, 0, 0, 0, 0.04 * k, 0, 0])
+
+
+def test_measured_velocity_and_tracking_error_are_watched():
+    env = _envelope(PANDA, tracking_error_rad=0.05)
+    env.check_measured(HOME, np.zeros(7), HOME + 0.04)
+    with pytest.raises(EnvelopeError, match=r"joint 6 measured velocity \+3\.410 rad/s exceeds 2\.610"):
+        env.check_measured(HOME, np.array([0, 0, 0, 0, 0, 3.41, 0]), None)
+    with pytest.raises(EnvelopeError, match=r"joint 2 is 0\.060 rad from its target"):
+        env.check_measured(HOME, np.zeros(7), HOME + [0, 0.06, 0, 0, 0, 0, 0])
+
+
+def test_the_hardware_scenario_names_its_robot_and_envelope():
+    s = load_scenario(HARDWARE_YAML)
+    assert s.driver.robot == "panda" and s.driver.interface == "franky"
+    assert [b.name for b in s.driver.safety.keep_out] == ["counter", "dishwasher_base"]
+    assert s.driver.safety.position_margin_rad == pytest.approx(0.05)
+
+
+# --- against franky-sim in a process of its own ---------------------------------------------
+
+@pytest.fixture
+def franky_server():
+    pytest.importorskip("franky_sim")
+    with franky_sim_process() as proc:
+        yield proc
+
+
+def _arm_only_scenario():
+    """The hardware scenario on 127.0.0.1 without cameras. franky-sim's clock falls behind
+    the wall clock on a loaded machine (0.65x seen), so the arm lags the stream by more than
+    the real robot would: the tracking bound is not what these tests are about."""
+    s = load_scenario(HARDWARE_YAML)
+    safety = dataclasses.replace(s.driver.safety, tracking_error_rad=1.0)
+    driver = dataclasses.replace(s.driver, franka_hostname="127.0.0.1", realtime=False,
+                                 relative_dynamics_factor=0.3, realsense_serials=[], safety=safety)
+    return dataclasses.replace(s, cameras=[], driver=driver)
+
+
+def _moving_station(scenario):
+    """The hardware station (franky-sim, no cameras) with joint 1 on its way +0.4 rad."""
+    from pydrake.systems.analysis import Simulator
+
+    from ttp_drake.hardware.franka import connect
+    from ttp_drake.hardware.station import MakeHardwareStation, arm_driver
+
+    robot, gripper = connect("127.0.0.1", realtime=False)
+    station = MakeHardwareStation(scenario, robot, gripper, [])
+    sim = Simulator(station)
+    sim.set_target_realtime_rate(1.0)
+    ctx = sim.get_mutable_context()
+    q0 = np.array(robot.current_joint_state.position)
+    station.GetInputPort("hand.position").FixValue(ctx, [0.08])
+    # a ramp the arm can follow: 0.4 rad in 2 s
+    return sim, station, ctx, robot, arm_driver(station), q0
+
+
+def _ramp(station, ctx, q0, t):
+    station.GetInputPort("panda.position").FixValue(ctx, q0 + [min(0.2 * t, 0.4), 0, 0, 0, 0, 0, 0])
+
+
+def _advance_ramp(sim, station, ctx, q0, until_s):
+    while ctx.get_time() < until_s - 1e-9:
+        _ramp(station, ctx, q0, ctx.get_time())
+        sim.AdvanceTo(ctx.get_time() + 0.01)
+
+
+def _still(robot, q_stop=None):
+    """How far the arm went after it was stopped (from `q_stop`, or from now) until it came
+    to rest (franky-sim's joints lag their commands by up to ~0.03 rad), and how far it
+    moved over the half second after that (rad)."""
+    q1 = np.array(robot.current_joint_state.position) if q_stop is None else q_stop
+    time.sleep(0.5)
+    q2 = np.array(robot.current_joint_state.position)
+    time.sleep(0.5)
+    q3 = np.array(robot.current_joint_state.position)
+    return float(np.max(np.abs(q2 - q1))), float(np.max(np.abs(q3 - q2)))
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(60)
+def test_a_bad_target_mid_motion_is_not_sent_and_stops_the_arm(franky_server):
+    from ttp_drake.hardware.stopping import FrankaError
+
+    sim, station, ctx, robot, driver, q0 = _moving_station(_arm_only_scenario())
+    _advance_ramp(sim, station, ctx, q0, 1.0)
+    assert np.max(np.abs(robot.current_joint_state.velocity)) > 0.1  # moving
+    q_stop = np.array(robot.current_joint_state.position)
+    bad = q_stop.copy()
+    bad[3] = 0.1
+    station.GetInputPort("panda.position").FixValue(ctx, bad)
+    with pytest.raises(FrankaError, match=r"joint 4 target 0\.1000 rad is outside"):
+        sim.AdvanceTo(ctx.get_time() + 0.1)
+    assert driver.cause.startswith("joint 4 target") and driver.stop_s < 1.0, driver.stop_s
+    coasted, moved = _still(robot, q_stop)
+    assert coasted < 0.05 and moved < 1e-3, (coasted, moved)
+    print(f"bad target: stop motion {1000 * driver.stop_s:.0f} ms, coasted {coasted:.4f} rad "
+          f"(franky-sim's servo lag), then {moved:.5f} rad in 0.5 s")
+    sim.Initialize()
+    with pytest.raises(FrankaError, match="the arm was stopped: joint 4"):  # it stays stopped
+        sim.AdvanceTo(ctx.get_time() + 0.1)
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize("how", ["frozen", "killed"])
+def test_a_lost_connection_is_found_within_100_ms(franky_server, how):
+    from ttp_drake.hardware.stopping import FrankaError
+
+    sim, station, ctx, robot, driver, q0 = _moving_station(_arm_only_scenario())
+    _advance_ramp(sim, station, ctx, q0, 0.5)
+    os.kill(franky_server.pid, signal.SIGSTOP if how == "frozen" else signal.SIGKILL)
+    t0 = time.monotonic()
+    with pytest.raises(FrankaError, match="connection to the Franka is lost|the Franka failed"):
+        _advance_ramp(sim, station, ctx, q0, 10.0)
+    found_s = time.monotonic() - t0
+    print(f"server {how}: found in {1000 * found_s:.0f} ms")
+    assert found_s < 0.1, found_s
+
+
+CHILD = """
+import sys, numpy as np
+from pydrake.systems.analysis import Simulator
+from ttp_drake.hardware.franka import connect
+from ttp_drake.hardware.station import MakeHardwareStation
+from ttp_drake.hardware.stopping import guarded
+from test_hardware_safety import _arm_only_scenario
+robot, gripper = connect("127.0.0.1", realtime=False)
+station = MakeHardwareStation(_arm_only_scenario(), robot, gripper, [])
+sim = Simulator(station)
+sim.set_target_realtime_rate(1.0)
+ctx = sim.get_mutable_context()
+q0 = np.array(robot.current_joint_state.position)
+station.GetInputPort("hand.position").FixValue(ctx, [0.08])
+try:
+    with guarded():
+        while ctx.get_time() < 30.0:
+            t = ctx.get_time()
+            station.GetInputPort("panda.position").FixValue(ctx, q0 + [min(0.2 * t, 0.8), 0, 0, 0, 0, 0, 0])
+            sim.AdvanceTo(t + 0.01)
+            if abs(t - 0.5) < 0.005:
+                print("moving", flush=True)
+except Exception as e:
+    print(f"ttp-drake: {e}", file=sys.stderr)
+    sys.exit(e.exit_code)
+"""
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(90)
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_to_a_process_running_a_motion_stops_the_arm(franky_server, sig):
+    from ttp_drake.hardware.franka import connect
+
+    root = Path(__file__).resolve().parents[1]
+    child = subprocess.Popen([sys.executable, "-c", CHILD], cwd=root, text=True,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             env={**os.environ, "PYTHONPATH": f"{root}:{root / 'tests'}"})
+    if child.stdout.readline().strip() != "moving":
+        child.kill()
+        pytest.fail(child.communicate()[1])
+    time.sleep(0.3)
+    t0 = time.monotonic()
+    child.send_signal(sig)
+    _, err = child.communicate(timeout=30)
+    exit_s = time.monotonic() - t0
+    assert child.returncode == 128 + sig, err
+    assert err.strip().splitlines() == [f"ttp-drake: stopped the arm: {signal.Signals(sig).name} received"]
+    assert exit_s < 2.0, exit_s
+    print(f"{signal.Signals(sig).name}: child stopped the arm and exited in {1000 * exit_s:.0f} ms")
+    robot, _ = connect("127.0.0.1", realtime=False, with_gripper=False)
+    _, moved = _still(robot)
+    assert moved < 1e-3, moved
