@@ -75,9 +75,10 @@ default:
       watchdog_s: 0.5              # the diagram not ticking the driver this long: stop motion
       collision_torque_Nm: [20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0]
       collision_force_N: [30.0, 30.0, 30.0, 30.0, 30.0, 30.0]
-      # World frame (the robot's base at (0, 0, 0.45)): the elbow, wrist, hand and TCP of
-      # every target stay inside the workspace and out of the keep-out boxes.
-      workspace: {name: workspace, min_m: [-0.55, -0.95, 0.07], max_m: [1.15, 1.20, 1.40]}
-      keep_out:
-      - {name: counter, min_m: [-0.45, 0.32, 0.0], max_m: [0.75, 1.15, 0.44]}
-      - {name: dishwasher_base, min_m: [0.72, -0.31, 0.0], max_m: [1.32, 0.31, 0.08]}
+      # The workspace box and the keep-out boxes (world frame, m) default to the layout's:
+      # around the robot's base as far as it reaches, above the bottom rack's floor; the
+      # counter below its top and the dishwasher below its bottom rack. Measure your kitchen
+      # and set them, e.g.
+      #   workspace: {name: workspace, min_m: [x, y, z], max_m: [x, y, z]}
+      #   keep_out:
+      #   - {name: counter, min_m: [x, y, z], max_m: [x, y, z]}

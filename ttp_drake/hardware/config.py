@@ -26,9 +26,12 @@ class Box:
 
 
 def default_workspace() -> Box:
-    """Everywhere the primitives go, with room: the counter, the sink, both racks pulled out;
-    nothing below the bottom rack's floor."""
-    return Box("workspace", [-0.55, -0.95, layout.rack("bottom").floor_z_m - 0.03], [1.15, 1.20, 1.40])
+    """Around the robot's base, as far as the arm reaches (0.855 m from the shoulder, and the
+    hand), and nothing below the bottom rack's floor (world frame, from the layout)."""
+    bx, by, bz = layout.ROBOT_BASE_XYZ_M
+    reach = 1.05
+    return Box("workspace", [bx - reach, by - reach, layout.rack("bottom").floor_z_m - 0.03],
+               [bx + reach, by + reach, bz + 1.25])
 
 
 def default_keep_out() -> list[Box]:

@@ -73,8 +73,8 @@ class SafetyEnvelope:
         for name, p in self.points_W(q).items():
             xyz = ", ".join(f"{x:+.3f}" for x in p)
             if not ws.contains(p):
-                raise EnvelopeError(f"{name} at ({xyz}) m would leave the workspace box "
-                                    f"{ws.min_m}..{ws.max_m}")
+                lo, hi = ([round(x, 3) for x in b] for b in (ws.min_m, ws.max_m))
+                raise EnvelopeError(f"{name} at ({xyz}) m would leave the workspace box {lo}..{hi}")
             for box in self.settings.keep_out:
                 if box.contains(p):
                     raise EnvelopeError(f"{name} at ({xyz}) m would enter keep-out box {box.name!r}")
