@@ -224,6 +224,32 @@ def test_a_lost_connection_is_found_within_100_ms(franky_server, how):
     assert found_s < 0.1, found_s
 
 
+@pytest.mark.slow
+@pytest.mark.timeout(60)
+def test_the_hardware_station_keeps_real_time_itself(franky_server):
+    """No real-time rate set on the simulator, and a stall in between: the driver paces the
+    diagram to the wall clock and does not play the stalled time fast afterwards."""
+    from pydrake.systems.analysis import Simulator
+
+    from ttp_drake.hardware.franka import connect
+    from ttp_drake.hardware.station import MakeHardwareStation
+
+    robot, gripper = connect("127.0.0.1", realtime=False)
+    station = MakeHardwareStation(_arm_only_scenario(), robot, gripper, [])
+    sim = Simulator(station)  # as fast as it can, were it not for the driver
+    ctx = sim.get_mutable_context()
+    station.GetInputPort("hand.position").FixValue(ctx, [0.08])
+    station.GetInputPort("panda.position").FixValue(ctx, np.array(robot.current_joint_state.position))
+    t0 = time.monotonic()
+    sim.AdvanceTo(1.0)
+    first = time.monotonic() - t0
+    time.sleep(0.3)  # the diagram stalls (perception, planning)
+    t0 = time.monotonic()
+    sim.AdvanceTo(1.5)
+    after = time.monotonic() - t0
+    assert 0.95 < first < 1.5 and 0.45 < after < 0.8, (first, after)
+
+
 CHILD = """
 import sys, numpy as np
 from pydrake.systems.analysis import Simulator

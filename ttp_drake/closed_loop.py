@@ -143,7 +143,6 @@ def _finish_slide(parts: ClosedLoopDiagram, simulator: Simulator, model, rack_na
         except P.CannotExecute as e:  # left where it is; a placement there says if it matters
             return f"{name.split(' (')[0]} (stopped {out:.2f} m out: {e})"
         parts.controller.set_plan(parts.controller.GetMyMutableContextFromRoot(ctx), Plan(waypoints, name))
-        simulator.ResetStatistics()  # real-time pacing (hardware) counts from now, see below
         simulator.AdvanceTo(waypoints[-1].t_s + settle_s)
         name = f"{name.split(' (')[0]} ({stroke} strokes)"
     return name
@@ -277,9 +276,6 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         was_open = (perceived.observation.door_open if a.target == "door"
                     else perceived.observation.rack_out.get(str(a.target), False))
         parts.controller.set_plan(ctrl_ctx, Plan(waypoints, name))
-        # Real-time pacing (a hardware station) counts from now: the wall time perception and
-        # planning took is not simulated time to catch up on by playing the plan fast.
-        simulator.ResetStatistics()
         simulator.AdvanceTo(waypoints[-1].t_s + settle_s)
         if a.kind == "toggle" and not has_ground_truth(parts.station):
             _record_toggle(parts, ctx, perceived, a)

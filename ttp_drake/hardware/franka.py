@@ -7,6 +7,11 @@ a target is sent, the safety envelope (`hardware.envelope`) checks it; a target 
 never sent. From its first target on, the arm is kept in control (holding its last target),
 so its state is the control loop's, read without a network round trip.
 
+The driver keeps the diagram at real time itself (it sleeps while the diagram is ahead of
+the wall clock; after a stall it goes on from the time it is, never playing targets fast to
+catch up), so a hardware diagram never runs faster than real time, whatever the simulator's
+own pacing.
+
 Faults are found at every period (10 ms): an exception of the motion thread
 (`poll_motion`), errors the robot reports, a robot state that stopped advancing (a frozen or
 killed connection, `safety.fault_timeout_s`), a measured velocity or tracking error outside
@@ -46,6 +51,7 @@ STOP_TIMEOUT_S = 3.0  # the longest a stop motion is waited for
 # one by planning anew, and a takeover every cycle or two keeps the arm from ever getting up
 # to speed (against franky-sim: 0.13 rad behind a 0.5 rad smoothstep at 10 ms, on par at 20).
 STREAM_INTERVAL_S = 0.02
+MAX_BEHIND_S = 0.05  # the diagram this far behind the wall clock: pace from now on
 
 
 def needs_new_target(sent: np.ndarray | None, target: np.ndarray, tolerance: float) -> bool:
@@ -157,6 +163,7 @@ class FrankaArmDriver(LeafSystem):
         self._connection_lost = False
         self._paused = False
         self._last_tick = time.monotonic()
+        self._anchor: tuple[float, float] | None = None  # (wall clock, diagram time) in step
         self._robot_time: float | None = None
         self._robot_time_seen = time.monotonic()
         self.stop_s: float | None = None  # how long the last stop motion took (reported)
@@ -195,6 +202,7 @@ class FrankaArmDriver(LeafSystem):
     def _update(self, context, discrete_state) -> None:
         if self._robot is None:
             raise FrankaError("the hardware station was built offline (not connected to a robot)")
+        self._pace(context.get_time())
         with self._lock:
             self._last_tick = time.monotonic()
             if self._cause is not None:
@@ -211,6 +219,18 @@ class FrankaArmDriver(LeafSystem):
                 self.stop(one_line(e))
                 raise FrankaError(f"the Franka failed: {one_line(e)}") from e
         discrete_state.get_mutable_vector(self._state).SetFromVector(np.concatenate([q, v]))
+
+    def _pace(self, t_s: float) -> None:
+        """Keep the diagram at real time, whatever the simulator's pacing: sleep while the
+        diagram's time is ahead of the wall clock; after a stall (perception, planning, a
+        debugger) start again from now instead of catching up by playing the plan fast."""
+        now = time.monotonic()
+        if self._anchor is None or now - (self._anchor[0] + t_s - self._anchor[1]) > MAX_BEHIND_S:
+            self._anchor = (now, t_s)
+            return
+        ahead = self._anchor[0] + (t_s - self._anchor[1]) - now
+        if ahead > 0:
+            time.sleep(ahead)
 
     def _measure(self) -> tuple[np.ndarray, np.ndarray]:
         """The robot's state; FrankaError on a motion error, a robot error or a stale state."""
