@@ -361,3 +361,31 @@ def test_detection_is_the_same_on_every_run_of_the_same_cloud():
     for r in runs[1:]:
         assert [(d.category, d.points, d.pose_W.tolist()) for d in r.detections] == first
     assert np.isfinite(np.array([p for _, _, p in first])).all()
+
+
+def test_a_reader_sees_the_old_set_or_the_new_one_never_both(tmp_path):
+    """A writer replaces a two-file set 300 times while a reader reads it: every read is one
+    version (`read_set` retries across a swap), every write leaves no staging directory."""
+    import threading
+
+    d = tmp_path / "ck"
+    with outputs.staged_dir(d) as s:
+        (s / "a").write_text("0")
+        (s / "b").write_text("0")
+    done = threading.Event()
+
+    def writer():
+        for k in range(1, 301):
+            with outputs.staged_dir(d) as s:
+                (s / "a").write_text(str(k))
+                (s / "b").write_text(str(k))
+        done.set()
+
+    t = threading.Thread(target=writer)
+    t.start()
+    seen = []
+    while not done.is_set():
+        seen.append(outputs.read_set(d, lambda p: ((p / "a").read_text(), (p / "b").read_text())))
+    t.join()
+    assert seen and all(a == b for a, b in seen)
+    assert (d / "a").read_text() == "300" and sorted(p.name for p in tmp_path.iterdir()) == ["ck"]

@@ -261,6 +261,9 @@ def check_writable(path: str | os.PathLike | None, flag: str) -> None:
     path = Path(path)
     if path.is_dir():
         raise UserError(f"{flag}: {path}: is a directory, not a file")
+    folder = next((p for p in path.parents if p.exists()), None)
+    if folder is not None and not folder.is_dir():
+        raise UserError(f"{flag}: {path}: {folder} is a file, not a folder")
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")

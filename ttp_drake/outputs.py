@@ -5,6 +5,7 @@ directory of files replaced as one set.
   the same command, or cannot be written, is a UserError before any work.
 - `writer_lock`: an exclusive `flock` on `.<name>.lock` beside the directory; a second
   writer gets a UserError at once (the lock goes with the process, even on kill -9).
+- `read_set`: reads that are retried when the directory was replaced meanwhile.
 - `staged_dir`: the files are written into a new sibling directory, which then takes the
   old one's place in one rename (Linux `renameat2(RENAME_EXCHANGE)`; elsewhere two renames),
   so a reader sees the old set or the new set; the staging directory is removed on every
@@ -165,3 +166,27 @@ def staged_dir(directory: str | os.PathLike, keep: bool = True) -> Iterator[Path
     finally:
         if new is not None:
             shutil.rmtree(new, ignore_errors=True)
+
+
+def read_set(directory: str | os.PathLike, read, attempts: int = 5):
+    """`read(directory)` for files of a directory that `staged_dir` may replace meanwhile:
+    read again while the directory was swapped during the read, so the result comes from one
+    set (the old or the new), never from both."""
+    path = Path(directory)
+
+    def identity() -> tuple[int, int]:  # the inode alone may be reused by the next set
+        st = path.stat()
+        return st.st_ino, st.st_ctime_ns
+
+    for _ in range(attempts):
+        before = identity()
+        try:
+            out = read(path)
+        except (UserError, OSError):
+            if identity() == before:
+                raise
+            continue  # a file went with the old set
+        if identity() == before:
+            return out
+    raise UserError(f"{directory}: replaced {attempts} times while being read; try again")
+

@@ -26,6 +26,7 @@ from ttp_drake.io import read_bytes, read_json, write_bytes_atomic, write_json_a
 from ttp_drake.learning import config as config_mod
 from ttp_drake.learning.config import Config, ModelConfig, RLConfig
 from ttp_drake.learning.model import build
+from ttp_drake.outputs import read_set
 
 MODEL_FILE = "model.safetensors"
 CONFIG_FILE = "config.yaml"
@@ -49,6 +50,10 @@ def load_model(ckpt: str | Path) -> tuple[nn.Module, ModelConfig, dict]:
     ckpt = Path(ckpt)
     if not ckpt.is_dir():
         raise UserError(f"{ckpt}: checkpoint directory does not exist")
+    return read_set(ckpt, _load_model)  # a training run may replace the set meanwhile
+
+
+def _load_model(ckpt: Path) -> tuple[nn.Module, ModelConfig, dict]:
     for f in (MODEL_FILE, CONFIG_FILE):
         if not (ckpt / f).is_file():
             raise UserError(f"{ckpt}: not a checkpoint (missing {f})")

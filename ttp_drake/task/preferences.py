@@ -129,7 +129,7 @@ def from_dict(d: object, source: str = "<preference>") -> Preference:
 def load(path: str | Path) -> list[Preference]:
     """Load a preference file holding one preference or a list of them."""
     path = Path(path)
-    data = read_yaml(path, "preference file")
+    data = read_yaml(path, "preference")
     items = data if isinstance(data, list) else [data]
     if not items:
         raise UserError(f"{path}: holds no preference")
