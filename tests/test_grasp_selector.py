@@ -220,6 +220,17 @@ def test_the_pre_grasp_lies_back_along_the_approach_axis():
     assert d == pytest.approx(-PRE_GRASP_M * R.matrix()[:, 2])
 
 
+def test_a_grasp_goes_as_deep_as_stays_clear():
+    from ttp_drake.manipulation.grasp_sampler import GraspCandidate
+
+    c = GraspCandidate(RigidTransform(motions.R_WG_DOWN_Y, [0.3, 0.5, 0.5]), "antipodal", 1.0, 1.0, 0.05,
+                       0.004, 1.0, 0.01)
+    deeper = GS._deepest(c, (0.015, 0.01, 0.005), lambda X: X.translation()[2] > 0.489)
+    assert deeper.X_WG.translation()[2] == pytest.approx(0.49)  # down along the approach axis
+    assert deeper.contact_length_m == pytest.approx(0.02)
+    assert GS._deepest(c, (0.01,), lambda X: False) is c
+
+
 # --- the sampler and the selector on model clouds ----------------------------------------
 
 def _assert_ik(model, g):
@@ -251,6 +262,8 @@ def test_antipodal_grasps_on_a_glass_pinch_its_wall(model):
     assert 1 <= len(grasps) <= 5 and all(g.sampler == "antipodal" for g in grasps)
     for g in grasps:
         _assert_ik(model, g)
+    again = GS.GraspSelector(model).select(req, panda.HOME_Q)
+    assert [g.X_WG.GetAsMatrix4().tolist() for g in again] == [g.X_WG.GetAsMatrix4().tolist() for g in grasps]
     top_downs = [-g.X_WG.rotation().matrix()[2, 2] for g in grasps]
     assert round(top_downs[0], 2) == round(max(top_downs), 2), "the most top-down of the best first"
 
@@ -408,3 +421,72 @@ def test_sweep_dishes_of_generated_scenes_get_a_grasp(model):
                 failures.append(why)
     assert not failures, failures
     assert checked >= 8, (checked, skipped)
+
+
+# --- the whole chain, rendered and in physics ---------------------------------------------
+
+def _scenario_with(dishes_yaml: str):
+    from ttp_drake.scenario import DEFAULT_SCENARIO_FILE, load_scenario_string
+
+    text = DEFAULT_SCENARIO_FILE.read_text()
+    head, rest = text.split("  dishes:\n", 1)
+    tail = rest[rest.index("  random_dishes:"):]
+    return load_scenario_string(head + "  dishes:\n" + dishes_yaml + tail, origin="test")
+
+
+def _play(simulator, station, plan, dt_s: float = 0.01):
+    """Feed a joint plan into the station's command ports (the station inside a diagram)."""
+    ctx = simulator.get_mutable_context()
+    sctx = station.GetMyContextFromRoot(ctx)
+    t = plan[0].t_s
+    while t < plan[-1].t_s - 1e-9:
+        t = min(t + dt_s, plan[-1].t_s)
+        q, w = motions.interpolate(plan, t)
+        station.GetInputPort("panda.position").FixValue(sctx, q)
+        station.GetInputPort("hand.position").FixValue(sctx, [w])
+        simulator.AdvanceTo(t)
+
+
+@pytest.mark.slow
+def test_grasps_on_the_rendered_cloud_carry_each_dish_to_the_sink(model):
+    """Station cameras -> fusion -> segmentation (each detection's points) -> select_grasp ->
+    pick and drop in the sink, in physics: a cup turned 30 degrees, a tray turned 90 and a
+    small plate, each taken by its grasp from the point cloud, end in the sink."""
+    from pydrake.systems.analysis import Simulator
+    from pydrake.systems.framework import DiagramBuilder
+
+    from ttp_drake.closed_loop import where_is
+    from ttp_drake.station import MakeStation, dish_poses, fix_commands
+    from ttp_drake.systems.perception import add_perception
+
+    x0, y0 = _near_spot()
+    top = layout.COUNTER_TOP_Z_M
+    spec = [("cup", x0 - 0.26, y0, 30.0), ("tray", x0, y0 + 0.02, 90.0), ("small_plate", x0 + 0.24, y0, 0.0)]
+    yaml = "".join(f"  - category: {c}\n    X_WO: {{translation: [{x}, {y}, "
+                   f"{top + category(c).half_extents_m[2]}], rotation: !Rpy {{deg: [0, 0, {yaw}]}}}}\n"
+                   for c, x, y, yaw in spec)
+    scenario = _scenario_with(yaml)
+    b = DiagramBuilder()
+    station = b.AddSystem(MakeStation(scenario))
+    perception = add_perception(b, station, scenario.cameras)
+    sim = Simulator(b.Build())
+    ctx = sim.get_mutable_context()
+    fix_commands(station, station.GetMyContextFromRoot(ctx), scenario)
+    sim.AdvanceTo(0.3)
+    for cat, *_ in spec:
+        perceived = perception.tokenizer.GetOutputPort("observation").Eval(
+            perception.tokenizer.GetMyContextFromRoot(ctx))
+        cloud = perception.fusion.GetOutputPort("cloud").Eval(perception.fusion.GetMyContextFromRoot(ctx))
+        od = next((o for o in perceived.observation.dishes if o.category == cat), None)
+        assert od is not None, (cat, perceived.left_out)
+        sctx = station.GetMyContextFromRoot(ctx)
+        q = station.GetOutputPort("panda.position_measured").Eval(sctx)
+        dw = station.GetOutputPort("dishwasher.state").Eval(sctx)
+        grasps = GS.select_grasp(model, perceived, od.ref, cloud, q, dw)
+        assert grasps and grasps[0].sampler == "antipodal", cat
+        truth = dish_poses(station, ctx)
+        name = min(truth, key=lambda n: np.linalg.norm(truth[n].translation() - od.pose_W[:3]))
+        plan = P.pick_and_drop_in_sink(model, q, ctx.get_time(), grasps[0], cat, od.pose_W)
+        _play(sim, station, plan)
+        sim.AdvanceTo(ctx.get_time() + 1.0)
+        assert where_is(dish_poses(station, ctx)[name].translation()) == "sink", cat

@@ -24,6 +24,7 @@ the pre-grasp on its approach axis. Here:
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -65,6 +66,9 @@ class SelectorConfig:
     duplicate_m: float = 0.01
     duplicate_deg: float = 20.0
     on_edge_min_top_down: float = math.cos(math.radians(25.0))
+    # A grasp that passes is pushed this much deeper along its approach, the most that stays
+    # clear (more of the pads on the dish: a held dish turns less in the fingers)
+    deepen_m: tuple[float, ...] = (0.015, 0.012, 0.009, 0.006, 0.003)
 
 
 @dataclass
@@ -119,12 +123,17 @@ class GraspSelector:
                 st.duplicates += 1
                 continue
             seen.add(c.X_WG)
-            if tree is not None and not hand_clear_of_points(c.X_WG, obstacles, dish, cfg, tree):
+            def clear_of_points(X):
+                return tree is None or hand_clear_of_points(X, obstacles, dish, cfg, tree)
+
+            if not clear_of_points(c.X_WG):
                 st.cloud += 1
                 continue
             if not scene.clear(c.X_WG, PRE_GRASP_M, cfg.static_margin_m):
                 st.static += 1
                 continue
+            c = _deepest(c, cfg.deepen_m,
+                         lambda X: clear_of_points(X) and scene.clear(X, PRE_GRASP_M, cfg.static_margin_m))
             if request.on_edge and not _turnable(c, request, cfg):
                 st.placement += 1
                 continue
@@ -156,6 +165,17 @@ class GraspSelector:
                 continue
             return Grasp(X, q, q_pre, self.config.width_m, c.sampler)
         return None
+
+
+def _deepest(c: GraspCandidate, steps_m: Sequence[float], clear) -> GraspCandidate:
+    """The candidate moved the farthest of `steps_m` along its approach axis that is `clear`
+    (the candidate itself if none is)."""
+    z = c.X_WG.rotation().matrix()[:, 2]
+    for d in steps_m:
+        X = RigidTransform(c.X_WG.rotation(), c.X_WG.translation() + d * z)
+        if clear(X):
+            return dataclasses.replace(c, X_WG=X, contact_length_m=c.contact_length_m + d)
+    return c
 
 
 def _angle(R_a: RotationMatrix, R_b: RotationMatrix) -> float:
