@@ -96,6 +96,20 @@ def scene_of(dishes, voxel_m: float = 0.005, counter: bool = True):
     return np.vstack(out_xyz), out_idx[1:]
 
 
+def _near_spot(margin_m: float = 0.22) -> tuple[float, float]:
+    """The counter point nearest the robot's base, `margin_m` inside the counter's edges
+    (from the layout: the base may move)."""
+    c, (bx, by, _) = layout.COUNTER, layout.ROBOT_BASE_XYZ_M
+    return (float(np.clip(bx, c.x_min + margin_m, c.x_max - margin_m)),
+            float(np.clip(by, c.y_min + margin_m, c.y_max - margin_m)))
+
+
+def _at(cat, dx=0.0, dy=0.0, yaw=0.0):
+    """A dish resting on the counter, (dx, dy) from `_near_spot`."""
+    x0, y0 = _near_spot()
+    return _pose(cat, x0 + dx, y0 + dy, yaw)
+
+
 def _pose(cat, x, y, yaw=0.0):
     z = layout.COUNTER_TOP_Z_M + category(cat).half_extents_m[2]
     return np.array([x, y, z, *layout.yaw_quaternion(yaw)])
@@ -192,8 +206,9 @@ def test_static_scene_sees_the_counter_and_the_door():
     s.set_dishwasher(OPEN_DOOR)
     top = layout.COUNTER_TOP_Z_M
     tip = H.pad_span_G()[1]
-    assert not s.clear(RigidTransform(motions.R_WG_DOWN_Y, [0.3, 0.6, top + tip + 0.002]))
-    assert s.clear(RigidTransform(motions.R_WG_DOWN_Y, [0.3, 0.6, top + tip + 0.02]))
+    x0, y0 = _near_spot()
+    assert not s.clear(RigidTransform(motions.R_WG_DOWN_Y, [x0, y0, top + tip + 0.002]))
+    assert s.clear(RigidTransform(motions.R_WG_DOWN_Y, [x0, y0, top + tip + 0.02]))
     # just above the open door, lying flat; the same pose is free with the door closed
     d = layout.DISHWASHER
     X = RigidTransform(motions.R_WG_DOWN_Y, [d.front_x_m - 0.3, 0.0, d.hinge_z_m + tip + 0.002])
@@ -248,13 +263,13 @@ def _request(dishes, k, on_edge=False, dw=OPEN_DOOR):
 
 
 def test_antipodal_grasps_on_a_glass_pinch_its_wall(model):
-    dishes = [("glass", _pose("glass", 0.3, 0.5))]
+    dishes = [("glass", _at("glass"))]
     req, _, _ = _request(dishes, 0)
     cands = A.AntipodalSampler().sample(req)
     assert len(cands) > 50
     best = cands[0]
     hx, _, hz = category("glass").half_extents_m
-    r = np.linalg.norm(best.X_WG.translation()[:2] - [0.3, 0.5])
+    r = np.linalg.norm(best.X_WG.translation()[:2] - dishes[0][1][:2])
     assert r == pytest.approx(hx - 0.002, abs=0.004)  # the TCP on the 4 mm wall
     assert best.contact_width_m == pytest.approx(0.004, abs=0.003)
     assert best.alignment > 0.95 and best.top_down > 0.99
@@ -270,19 +285,19 @@ def test_antipodal_grasps_on_a_glass_pinch_its_wall(model):
 
 def test_a_neighbour_between_the_fingers_or_under_a_pad_is_avoided(model):
     # two glasses touching along x: no grasp may put a finger into the other one
-    dishes = [("glass", _pose("glass", 0.25, 0.5)), ("glass", _pose("glass", 0.35, 0.5))]
+    dishes = [("glass", _at("glass", -0.05)), ("glass", _at("glass", 0.05))]
     req, xyz, idx = _request(dishes, 0)
     grasps = GS.GraspSelector(model).select(req, panda.HOME_Q)
     assert grasps
     other = xyz[idx[1]]
     for g in grasps:
         assert not np.any(H.points_in_hand(g.X_WG, other, approach_m=PRE_GRASP_M))
-        assert g.X_WG.translation()[0] < 0.30, "not on the side where the neighbour touches"
+        assert g.X_WG.translation()[0] < _near_spot()[0], "not on the side where the neighbour touches"
 
 
 def test_a_tray_going_on_edge_is_held_by_a_short_wall_either_way(model):
     for yaw in (0.0, math.pi / 2):
-        dishes = [("tray", _pose("tray", 0.3, 0.55, yaw))]
+        dishes = [("tray", _at("tray", yaw=yaw))]
         req, _, _ = _request(dishes, 0, on_edge=True)
         grasps = GS.GraspSelector(model).select(req, panda.HOME_Q)
         assert grasps
@@ -297,7 +312,8 @@ def test_a_tray_going_on_edge_is_held_by_a_short_wall_either_way(model):
 
 
 def test_unreachable_dish_gets_no_grasp_quickly(model):
-    far = [("glass", _pose("glass", 1.6, 0.5))]
+    bx, by, _ = layout.ROBOT_BASE_XYZ_M
+    far = [("glass", _pose("glass", bx - 1.5, by))]  # 1.5 m from the base, in the air
     req, _, _ = _request(far, 0)
     sel = GS.GraspSelector(model)
     assert sel.select(req, panda.HOME_Q) == []
@@ -307,7 +323,7 @@ def test_unreachable_dish_gets_no_grasp_quickly(model):
 @pytest.mark.parametrize("cat,rack", [("cup", "top"), ("big_bowl", "bottom"), ("small_plate", "bottom"),
                                       ("tray", "top")])
 def test_an_antipodal_grasp_places_the_dish_on_its_candidate(model, cat, rack):
-    pose = _pose(cat, 0.25, 0.5, math.radians(30) if cat == "cup" else 0.0)
+    pose = _at(cat, yaw=math.radians(30) if cat == "cup" else 0.0)
     req, _, _ = _request([(cat, pose)], 0, on_edge=cat in layout.STAND_ON_EDGE)
     grasps = GS.GraspSelector(model).select(req, panda.HOME_Q)
     assert grasps and grasps[0].sampler == "antipodal"
@@ -330,32 +346,20 @@ def test_an_antipodal_grasp_places_the_dish_on_its_candidate(model, cat, rack):
 
 
 def _try_plan(model, g, cat, pose, target):
-    try:
-        return g, P.pick_and_place(model, panda.HOME_Q, 0.0, g, cat, pose, target)
-    except P.CannotExecute:
-        return None
+    """The pick and place plan with grasp g, the hand on either side of a dish stood on edge
+    (as `actions.plan_action` tries them); None if neither works."""
+    for side in (1.0, -1.0) if cat in layout.STAND_ON_EDGE else (1.0,):
+        try:
+            return g, P.pick_and_place(model, panda.HOME_Q, 0.0, g, cat, pose, target, side=side)
+        except P.CannotExecute as e:
+            _WHY.append(str(e))
+    return None
+
+
+_WHY: list[str] = []
 
 
 # --- the sweep ---------------------------------------------------------------------------
-
-def _reachable_from_above(model, pose) -> bool:
-    """Whether a top-down hand reaches the dish's centre 5 cm above its box (the layout's
-    reach, not the grasp's: the sweep asks the selector only about dishes the arm can reach)."""
-    hz = float(pose[2]) + 0.05
-    try:
-        motions.solve_ik(model, RigidTransform(motions.R_WG_DOWN_Y, [pose[0], pose[1], hz]), panda.HOME_Q)
-    except motions.IkFailed:
-        return False
-    return True
-
-
-def _near_spot(margin_m: float = 0.22) -> tuple[float, float]:
-    """The counter point nearest the robot's base, `margin_m` inside the counter's edges
-    (from the layout: the base may move)."""
-    c, (bx, by, _) = layout.COUNTER, layout.ROBOT_BASE_XYZ_M
-    return (float(np.clip(bx, c.x_min + margin_m, c.x_max - margin_m)),
-            float(np.clip(by, c.y_min + margin_m, c.y_max - margin_m)))
-
 
 def _check(model, sel, dishes, k, xyz, idx):
     cat, pose = dishes[k]
@@ -403,24 +407,20 @@ def test_sweep_every_category_at_every_yaw_between_touching_neighbours(model):
 
 
 def test_sweep_dishes_of_generated_scenes_get_a_grasp(model):
-    """Every dish of scenes from the generator (yaws of 90 degrees, at margin 0 packed
-    touching) that the arm reaches gets a grasp."""
+    """Every dish of scenes from the generator (where it spawns: the counter the arm reaches;
+    yaws of 90 degrees; at margin 0 packed touching, up to 10 dishes) gets a grasp."""
     rng = np.random.default_rng(7)
     sel = GS.GraspSelector(model)
-    failures, checked, skipped = [], 0, 0
-    for m in (0.0, 0.0, 0.01):
-        dishes = [(d.category, np.asarray(d.pose_counter)) for d in random_scene(rng, 6, margin_m=m).dishes]
+    failures, checked = [], 0
+    for n, m in ((6, 0.0), (10, 0.0), (6, 0.01)):
+        dishes = [(d.category, np.asarray(d.pose_counter)) for d in random_scene(rng, n, margin_m=m).dishes]
         xyz, idx = scene_of(dishes)
         for k in range(len(dishes)):
-            if not _reachable_from_above(model, dishes[k][1]):
-                skipped += 1
-                continue
             checked += 1
             why = _check(model, sel, dishes, k, xyz, idx)
             if why:
                 failures.append(why)
-    assert not failures, failures
-    assert checked >= 8, (checked, skipped)
+    assert not failures, f"{len(failures)} of {checked}: {failures}"
 
 
 # --- the whole chain, rendered and in physics ---------------------------------------------
