@@ -33,6 +33,7 @@ from ttp_drake.io import read_json, write_json_atomic
 from ttp_drake.task import layout
 from ttp_drake.task.categories import CATEGORY_NAMES
 from ttp_drake.task.layout import RACKS
+from ttp_drake.task.session import MAX_DISHES, MAX_RECORDED_STEPS
 from ttp_drake.task.state import Action, Dish, InfeasibleAction, State
 from ttp_drake.validate import pose7
 
@@ -96,6 +97,8 @@ def load_snapshots(path: str | Path, min_count: int = 2) -> list[Snapshot]:
         shown = snaps if not isinstance(snaps, list) else f"{len(snaps)} entries"
         raise field_error(path, "snapshots", shown,
                           f"need a list of {min_count} or more snapshots")
+    if len(snaps) > MAX_RECORDED_STEPS + 1:
+        raise field_error(path, "snapshots", f"{len(snaps)} entries", f"at most {MAX_RECORDED_STEPS + 1}")
     out = []
     for i, s in enumerate(snaps):
         w = f"snapshots[{i}]"
@@ -113,6 +116,8 @@ def load_snapshots(path: str | Path, min_count: int = 2) -> list[Snapshot]:
         if not isinstance(s.get("dishes", []), list):
             raise field_error(path, f"{w}.dishes", s.get("dishes"), "must be a list of dishes")
         dishes = []
+        if len(s.get("dishes", [])) > MAX_DISHES:
+            raise field_error(path, f"{w}.dishes", f"{len(s['dishes'])} dishes", f"at most {MAX_DISHES}")
         for j, d in enumerate(s.get("dishes", [])):
             wd = f"{w}.dishes[{j}]"
             if not isinstance(d, dict) or d.get("category") not in CATEGORY_NAMES:

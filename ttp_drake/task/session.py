@@ -28,6 +28,10 @@ from ttp_drake.validate import integer_in, pose7
 
 FORMAT = "ttp-drake/session"
 VERSION = 1
+# Bounds on a record (the scenes have 6-18 dishes, the episodes 35-50 steps at most): a
+# larger one is not a session, and would take long to replay.
+MAX_DISHES = 64
+MAX_RECORDED_STEPS = 1000
 
 
 @dataclass
@@ -93,7 +97,10 @@ def _state_from_json(d: object, where: str) -> State:
         v = _require(rack_out, r, bool, f"{where}.rack_out")
         rack_out[r] = v
     dishes = []
-    for i, dd in enumerate(_require(d, "dishes", list, where)):
+    listed = _require(d, "dishes", list, where)
+    if len(listed) > MAX_DISHES:
+        raise field_error(where, "dishes", f"{len(listed)} dishes", f"at most {MAX_DISHES}")
+    for i, dd in enumerate(listed):
         w = f"{where}.dishes[{i}]"
         cat = _require(dd, "category", str, w)
         if cat not in CATEGORY_NAMES:
@@ -171,7 +178,10 @@ def from_json(data: object, where: str = "<session>") -> Session:
     pref = prefs_mod.from_dict(_require(data, "preference", dict, where), f"{where}: preference")
     initial = _state_from_json(data.get("initial_state"), f"{where}: initial_state")
     steps = []
-    for i, s in enumerate(_require(data, "steps", list, where)):
+    recorded = _require(data, "steps", list, where)
+    if len(recorded) > MAX_RECORDED_STEPS:
+        raise field_error(where, "steps", f"{len(recorded)} steps", f"at most {MAX_RECORDED_STEPS}")
+    for i, s in enumerate(recorded):
         w = f"{where}: steps[{i}]"
         steps.append(Step(_state_from_json(_require(s, "state", dict, w), f"{w}.state"),
                           _action_from_json(_require(s, "action", dict, w), f"{w}.action")))
