@@ -130,7 +130,7 @@ def _import(path: Path, raw) -> Session:
 
 def import_dir(src: str | Path, out: str | Path) -> list[Path]:
     """Import every `*.json` under `src` (recursively), writing records under `out`."""
-    from ttp_drake.outputs import check_outputs
+    from ttp_drake.outputs import check_outputs, writer_lock
 
     src, out = Path(src), Path(out)
     if not src.is_dir():
@@ -141,7 +141,8 @@ def import_dir(src: str | Path, out: str | Path) -> list[Path]:
     targets = [out / f.relative_to(src) for f in files]
     check_outputs({"--out": out}, {"SRC_DIR": src}, directories=("--out",))
     sessions = [import_session(f) for f in files]  # all are read before anything is written
-    return [s.save(t) for s, t in zip(sessions, targets)]
+    with writer_lock(out):
+        return [s.save(t) for s, t in zip(sessions, targets)]
 
 
 def _looks_original(p: Path) -> bool:
