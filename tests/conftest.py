@@ -18,4 +18,14 @@ def original_sessions() -> Path:
     return ORIGINAL_SESSIONS
 
 
+@pytest.fixture
+def franky_server():
+    """franky-sim on 127.0.0.1 in a process of its own (tests/franky_sim_process.py)."""
+    pytest.importorskip("franky_sim")
+    from franky_sim_process import franky_sim_process
+
+    with franky_sim_process() as proc:
+        yield proc
+
+
 os.environ.setdefault("OMP_NUM_THREADS", "1")

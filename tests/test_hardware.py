@@ -69,6 +69,17 @@ def _software_cameras(scenario):
     return cams
 
 
+def sim_station_at_rest():
+    """The default simulated station holding its start, to render what the cameras see."""
+    from ttp_drake.station import MakeStation, fix_commands
+
+    sim_scenario = load_scenario()
+    sim_station = MakeStation(sim_scenario)
+    sim_ctx = sim_station.CreateDefaultContext()
+    fix_commands(sim_station, sim_ctx, sim_scenario)
+    return sim_scenario, sim_station, sim_ctx
+
+
 def _inputs(d):
     return {d.get_input_port(i).get_name() for i in range(d.num_input_ports())}
 
@@ -145,13 +156,9 @@ def test_perception_reads_the_same_dishes_through_the_realsense_drivers(franka_s
     from pydrake.systems.framework import DiagramBuilder
 
     from ttp_drake.hardware.station import MakeHardwareStation
-    from ttp_drake.station import MakeStation, fix_commands
     from ttp_drake.systems.perception import add_perception
 
-    sim_scenario = load_scenario()
-    sim_station = MakeStation(sim_scenario)
-    sim_ctx = sim_station.CreateDefaultContext()
-    fix_commands(sim_station, sim_ctx, sim_scenario)
+    sim_scenario, sim_station, sim_ctx = sim_station_at_rest()
     scenario = _hardware_scenario()
     cams = _software_cameras(scenario)
 
@@ -194,16 +201,12 @@ def test_the_closed_loop_drives_the_hardware_station(franka_sim):
     from ttp_drake.closed_loop import MakeClosedLoopDiagram, run_episode
     from ttp_drake.hardware.franka import move_to
     from ttp_drake.hardware.station import MakeHardwareStation, make_envelope
-    from ttp_drake.station import MakeStation, fix_commands
     from ttp_drake.task.policy import ExpertPolicy, prompt_from_steps
     from ttp_drake.task.preferences import Preference
     from ttp_drake.task.scenes import random_scene
     from ttp_drake.task.session import record_expert
 
-    sim_scenario = load_scenario()
-    sim_station = MakeStation(sim_scenario)
-    sim_ctx = sim_station.CreateDefaultContext()
-    fix_commands(sim_station, sim_ctx, sim_scenario)
+    sim_scenario, sim_station, sim_ctx = sim_station_at_rest()
     # The plans move joints at up to 1.5 rad/s; the rack-pull plan takes joint 5 to 2.888 rad,
     # 0.010 rad from its stop (the planner's inverse kinematics uses the whole joint ranges),
     # which the default 0.05 rad margin refuses. franky-sim's floor blocks the hand short of

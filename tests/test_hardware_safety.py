@@ -12,7 +12,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from franky_sim_process import franky_sim_process
 
 from ttp_drake.hardware.config import Box, SafetySettings
 from ttp_drake.hardware.envelope import EnvelopeError, SafetyEnvelope
@@ -124,13 +123,6 @@ def test_the_hardware_scenario_names_its_robot_and_envelope():
 
 
 # --- against franky-sim in a process of its own ---------------------------------------------
-
-@pytest.fixture
-def franky_server():
-    pytest.importorskip("franky_sim")
-    with franky_sim_process() as proc:
-        yield proc
-
 
 def _arm_only_scenario():
     """The hardware scenario on 127.0.0.1 without cameras. franky-sim's clock falls behind

@@ -21,6 +21,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "ttp_drake.commands.station",
     "ttp_drake.commands.perception",
     "ttp_drake.commands.reach",
+    "ttp_drake.commands.hardware",
     "ttp_drake.bench",
 )
 
@@ -53,8 +54,11 @@ def parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
+    from ttp_drake.hardware.stopping import guarded
+
     try:
-        return int(args.run(args) or 0)
+        with guarded():  # a real arm is stopped first on any error or signal (no-op in simulation)
+            return int(args.run(args) or 0)
     except UserError as e:
         print(f"ttp-drake: {_one_line(e)}", file=sys.stderr)
         return getattr(e, "exit_code", 2)  # a stopped robot: 128 + the signal, or 2

@@ -76,17 +76,24 @@ def run(args) -> int:
     parts = MakeClosedLoopDiagram(scenario, policy, prompt)
     diagram = parts.diagram
     sim = Simulator(diagram)
+    if scenario.hardware:  # the real arm in real time (its driver paces the diagram too)
+        sim.set_target_realtime_rate(1.0)
     ctx = sim.get_mutable_context()
     diagram.GetInputPort("timestep").FixValue(ctx, [0])
     sim.AdvanceTo(SETTLE_S)
 
     perceived = diagram.GetOutputPort("observation").Eval(ctx)
-    truth = dish_poses(parts.station, ctx)
-    cats = {d.name: d.category for d in station_dishes(parts.station)}
-    print(f"\nperceived {len(perceived.observation.dishes)} of {len(truth)} dishes "
-          f"({len(perceived.left_out)} left out):")
+    # A hardware station has no ground truth: what perception found is all there is.
+    truth = {} if scenario.hardware else dish_poses(parts.station, ctx)
+    cats = {} if scenario.hardware else {d.name: d.category for d in station_dishes(parts.station)}
+    print(f"\nperceived {len(perceived.observation.dishes)}"
+          f"{'' if scenario.hardware else f' of {len(truth)}'} dishes ({len(perceived.left_out)} left out):")
     rows = []
     for od in perceived.observation.dishes:
+        if not truth:
+            rows.append({"category": od.category, "p_WO": od.pose_W[:3].round(4).tolist()})
+            print(f"  {od.category:12s} at ({od.pose_W[0]:+.3f}, {od.pose_W[1]:+.3f}, {od.pose_W[2]:+.3f})")
+            continue
         name, X = min(truth.items(), key=lambda kv: np.linalg.norm(kv[1].translation() - od.pose_W[:3]))
         err = float(np.linalg.norm(X.translation() - od.pose_W[:3]))
         ok = cats[name] == od.category
@@ -127,7 +134,7 @@ def run(args) -> int:
     if not args.no_execute:
         print(f"\ncarrying the plan out with the arm, one decision at a time on what the cameras see "
               f"(at most {args.max_steps}):")
-        names = {d.name: d.category for d in station_dishes(parts.station)}
+        names = {} if scenario.hardware else {d.name: d.category for d in station_dishes(parts.station)}
         ep = run_episode(parts, sim, args.max_steps, on_step=print_step)
         print(f"the arm carried out {sum(s.ok for s in ep.steps)} actions in {ep.sim_time_s:.0f} s of "
               f"simulated time; {'complete' if ep.complete else 'stopped: ' + str(ep.failure)}")

@@ -37,6 +37,8 @@ def run_simulate(args) -> int:
     import numpy as np
     from pydrake.systems.analysis import Simulator
 
+    from ttp_drake.errors import UserError
+    from ttp_drake.hardware.station import measured_start
     from ttp_drake.io import write_bytes_atomic, write_json_atomic, write_text_atomic
     from ttp_drake.outputs import check_outputs
     from ttp_drake.scenario import load_scenario
@@ -58,6 +60,8 @@ def run_simulate(args) -> int:
         check_outputs({f"--images {c.name}_{kind}.png": Path(args.images) / f"{c.name}_{kind}.png"
                        for c in scenario.cameras for kind in ("rgb", "depth")},
                       {"--scenario": args.scenario, "--prompt": args.prompt, "--checkpoint": args.checkpoint})
+    if scenario.hardware and (args.meshcat or args.record):
+        raise UserError("--meshcat/--record show the simulated plant; a hardware scenario has none")
     meshcat = make_meshcat() if (args.meshcat or args.record) else None
     t0 = time.perf_counter()
     if args.prompt:
@@ -77,19 +81,23 @@ def run_simulate(args) -> int:
     root_ctx = sim.get_mutable_context()
     if args.prompt:
         root.GetInputPort("timestep").FixValue(root_ctx, [0])
-    fix_commands(root, root_ctx, scenario)  # the planning diagram exports the same input names
     ctx = station.GetMyContextFromRoot(root_ctx)
+    # The planning diagram exports the same input names. The real arm and hand hold where
+    # they are measured (never moved to the scenario's start by a simulate).
+    fix_commands(root, root_ctx, scenario, *(measured_start(station, ctx) if scenario.hardware else ()))
     if meshcat is not None:
         meshcat.SetCameraPose([-0.9, 1.4, 1.5], [0.45, 0.1, 0.45])
         if args.meshcat:
             print(f"Meshcat: {meshcat.web_url()}")
         if args.record:
             meshcat_visualizer(station).StartRecording()
-    start = dish_poses(station, root_ctx)
+    start = {} if scenario.hardware else dish_poses(station, root_ctx)
     t0 = time.perf_counter()
+    if scenario.hardware:
+        sim.set_target_realtime_rate(1.0)
     sim.AdvanceTo(args.duration)
     sim_s = time.perf_counter() - t0
-    end = dish_poses(station, root_ctx)
+    end = {} if scenario.hardware else dish_poses(station, root_ctx)
     report = {
         "scenario": str(args.scenario or "diagrams/default.yaml") + f"[{args.scenario_name}]",
         "duration_s": args.duration,
@@ -102,7 +110,7 @@ def run_simulate(args) -> int:
              "p_WO_end": end[d.name].translation().tolist(),
              "drift_m": float(np.linalg.norm(end[d.name].translation()
                                              - start[d.name].translation()))}
-            for d in station_dishes(station)
+            for d in ([] if scenario.hardware else station_dishes(station))
         ],
         "dishwasher_q": station.GetOutputPort("dishwasher.state").Eval(ctx)[:3].tolist(),
         "panda_q": station.GetOutputPort("panda.position_measured").Eval(ctx).tolist(),
@@ -163,7 +171,13 @@ def run_diagram(args) -> int:
     dot = shutil.which("dot")
     if dot is None:
         raise UserError("graphviz's `dot` is not installed (Debian package graphviz; `make setup`)")
-    station = MakeStation(load_scenario(args.scenario, args.scenario_name))
+    scenario = load_scenario(args.scenario, args.scenario_name)
+    if scenario.hardware:  # drawn offline: nothing connects to the robot or the cameras
+        from ttp_drake.hardware.station import MakeHardwareStation
+
+        station = MakeHardwareStation(scenario, offline=True)
+    else:
+        station = MakeStation(scenario)
     text = station.GetGraphvizString(max_depth=args.depth)
     done = subprocess.run([dot, "-Tsvg"], input=text.encode(), capture_output=True)
     if done.returncode != 0:

@@ -107,6 +107,12 @@ def add_dishwasher_and_cameras(builder: DiagramBuilder, scenario: Scenario, came
             builder.ExportOutput(cam.GetOutputPort(port), f"{config.name}.{port}")
 
 
+def measured_start(station: Diagram, context) -> tuple:
+    """(q, hand width) the hardware station measured at its start: what a run holds first."""
+    return (station.GetOutputPort("panda.position_measured").Eval(context),
+            float(station.GetOutputPort("hand.state").Eval(context)[0]))
+
+
 def arm_driver(station: Diagram) -> FrankaArmDriver | None:
     """The station's franky arm driver (None for other kinds of station)."""
     if station.HasSubsystemNamed("franka_arm_driver"):

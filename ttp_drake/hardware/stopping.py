@@ -73,21 +73,30 @@ atexit.register(stop_all, "the process exits")
 @contextmanager
 def guarded() -> Iterator[None]:
     """Run hardware: SIGINT/SIGTERM and any exception stop every arm, then end the block
-    with a one-line FrankaError (Interrupted for a signal)."""
+    with a one-line FrankaError (Interrupted for a signal). With no arm connected (the
+    simulated station) nothing changes: Ctrl-C is a KeyboardInterrupt, SIGTERM a SystemExit,
+    exceptions pass unchanged. The CLI runs every command in one."""
 
     def on_signal(signum, frame):
+        if not _ACTIVE:
+            if signum == signal.SIGINT:
+                raise KeyboardInterrupt
+            raise SystemExit(128 + signum)
         stop_all(f"{signal.Signals(signum).name} received")
         raise Interrupted(signum)
 
     previous = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
     try:
         yield
-    except FrankaError as e:
-        stop_all(str(e))
+    except Interrupted:
         raise
-    except BaseException as e:  # Ctrl-C as KeyboardInterrupt, anything from the diagram
-        cause = one_line(e)
+    except BaseException as e:  # a driver's FrankaError, Ctrl-C, anything from the diagram
+        if not _ACTIVE:
+            raise
+        cause = str(e) if isinstance(e, FrankaError) else one_line(e)
         stop_all(cause)
+        if isinstance(e, FrankaError):
+            raise
         if isinstance(e, KeyboardInterrupt):
             raise Interrupted(signal.SIGINT) from None
         raise FrankaError(f"stopped the arm: {cause}") from e
