@@ -61,6 +61,11 @@ def test_the_hardware_station_has_the_sim_stations_ports_by_name_size_and_type()
     assert hw_out["camera1.rgb_image"] == ("kAbstractValued", 0, ImageRgba8U)
     assert hw_out["camera2.X_WB"] == ("kAbstractValued", 0, RigidTransform)
     assert len(hw_out) == 5 + 3 * 3
+    # the LCM station (drake-franka-driver) too
+    s = load_scenario(HARDWARE_YAML)
+    s.driver.interface, s.driver.lcm_url = "lcm", "memq://"
+    lcm_station = MakeHardwareStation(s, offline=True)
+    assert _ports(lcm_station, "in") == _ports(hw, "in") and _ports(lcm_station, "out") == hw_out
 
 
 @pytest.mark.slow

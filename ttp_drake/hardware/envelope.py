@@ -53,6 +53,9 @@ class SafetyEnvelope:
         """Start the stream's history again (from where the arm is measured, if given)."""
         self._history = [] if q_measured is None else [(np.asarray(q_measured, float), t_s)]
 
+    def last_target(self) -> np.ndarray | None:
+        return self._history[-1][0] if self._history else None
+
     def points_W(self, q: np.ndarray) -> dict[str, np.ndarray]:
         self._model.plant.SetPositions(self._model.context, self._model.arm, q)
         return {f.name(): f.CalcPoseInWorld(self._model.context).translation() for f in self._frames}

@@ -95,6 +95,16 @@ def connect(hostname: str, realtime: bool = True, with_gripper: bool = True):
     return robot, gripper
 
 
+def connect_gripper(hostname: str):
+    """The Franka hand alone (franky.Gripper), e.g. beside an arm driven over LCM."""
+    import franky
+
+    try:
+        return franky.Gripper(hostname)
+    except Exception as e:
+        raise FrankaError(f"cannot connect to the Franka hand at {hostname}: {one_line(e)}") from e
+
+
 def configure(robot, limits: RobotLimits, safety: SafetySettings, relative_dynamics_factor: float) -> None:
     """franky's limits from the robot model's (less the margin; never above what franky
     allows), the global dynamics factor, and the collision reflexes' thresholds."""

@@ -45,19 +45,20 @@ def make_envelope(scenario: Scenario) -> SafetyEnvelope:
 
 
 def MakeHardwareStation(scenario: Scenario, robot=None, gripper=None, cameras=None,
-                        offline: bool = False) -> Diagram:
+                        offline: bool = False, lcm=None, lcm_pump=None) -> Diagram:
     """The hardware station. `robot`/`gripper` (franky objects) and `cameras` (frame sources,
     one per scenario camera) are connected here from the scenario's driver settings unless
     given (tests pass ones served on loopback). The robot is configured from the scenario
     (the model's limits less the margin, dynamics factor, collision thresholds).
     `offline=True` connects to nothing: the diagram is only for drawing or inspecting, and
     its first update raises. `driver.interface: lcm` builds the LCM station instead
-    (`ttp_drake.hardware.lcm`)."""
+    (`ttp_drake.hardware.lcm`; `lcm`: a DrakeLcm to use instead of `driver.lcm_url`'s,
+    `lcm_pump`: runs an in-process other end while the first status is awaited)."""
     d = scenario.driver
     if d.interface == "lcm":
         from ttp_drake.hardware.lcm import MakeLcmHardwareStation
 
-        return MakeLcmHardwareStation(scenario, cameras=cameras, offline=offline)
+        return MakeLcmHardwareStation(scenario, lcm, gripper, cameras, offline, lcm_pump)
     if not offline:
         if robot is None or gripper is None:
             robot, gripper = connect(d.franka_hostname, d.realtime)
