@@ -12,11 +12,10 @@ from ttp_drake.errors import UserError
 from ttp_drake.hardware.config import SafetySettings
 from ttp_drake.hardware.franka import hand_command
 from ttp_drake.hardware.realsense import depth_to_image, image_to_depth_u16
+from ttp_drake.resources import HARDWARE_SCENARIO as HARDWARE_YAML
 from ttp_drake.scenario import HardwareDriver, load_scenario
-from ttp_drake.scene.models import MODELS_DIR
 from ttp_drake.task import layout
 
-HARDWARE_YAML = MODELS_DIR.parent / "diagrams" / "hardware.yaml"
 SHARED_PORTS = ["panda.position_measured", "panda.velocity_estimated", "panda.state_estimated",
                 "hand.state", "dishwasher.state"] + [
     f"camera{i}.{p}" for i in range(3) for p in ("rgb_image", "depth_image", "X_WB")]

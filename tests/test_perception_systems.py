@@ -8,7 +8,8 @@ pytest.importorskip("pydrake")
 from pydrake.systems.analysis import Simulator  # noqa: E402
 from pydrake.systems.framework import DiagramBuilder  # noqa: E402
 
-from ttp_drake.scenario import DEFAULT_SCENARIO_FILE, load_scenario_string  # noqa: E402
+from ttp_drake.resources import DEFAULT_SCENARIO  # noqa: E402
+from ttp_drake.scenario import load_scenario_string  # noqa: E402
 from ttp_drake.station import MakeStation, fix_commands, station_dishes, station_plant  # noqa: E402
 from ttp_drake.systems.perception import add_perception  # noqa: E402
 from ttp_drake.task import layout  # noqa: E402
@@ -20,7 +21,7 @@ def scenario_with_open_dishwasher():
     on one of its candidates (the bottom rack stays in: under the top rack it is hidden)."""
     c = layout.candidates("top", "glass")[2]
     p = layout.dish_in_rack_pose_W(c, True)
-    text = DEFAULT_SCENARIO_FILE.read_text().replace(
+    text = DEFAULT_SCENARIO.read_text().replace(
         "  random_dishes: {count: 0, seed: 0}",
         f"  - category: glass\n    X_WO: {{translation: [{p[0]}, {p[1]}, {p[2]}]}}\n"
         "  random_dishes: {count: 0, seed: 0}").replace(

@@ -47,9 +47,9 @@ def test_every_original_session_is_a_prompt(original_sessions, tmp_path):
 
 def test_original_prompts_drive_the_planner(original_sessions, tmp_path):
     from ttp_drake.learning.evaluate import LearnedPolicy
-    from ttp_drake.scene.models import MODELS_DIR
+    from ttp_drake.resources import TTP_CHECKPOINT
 
-    policy = LearnedPolicy.load(MODELS_DIR / "ttp")
+    policy = LearnedPolicy.load(TTP_CHECKPOINT)
     prompts = [demo.load_prompt(f) for f in import_dir(original_sessions, tmp_path)]
     scenes = [random_scene(np.random.default_rng(i), 10) for i in range(len(prompts))]
     res = rollout_batch(policy, prompts, scenes, "full", [0] * len(prompts))

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from ttp_drake.errors import UserError
-from ttp_drake.scenario import DEFAULT_SCENARIO_FILE, load_scenario, load_scenario_string
+from ttp_drake.resources import DEFAULT_SCENARIO
+from ttp_drake.scenario import load_scenario, load_scenario_string
 from ttp_drake.task import layout
 
 
@@ -82,8 +83,12 @@ def test_scenario_from_string_with_pose_and_random_dishes():
 
 
 def test_default_file_is_where_the_docs_say():
-    assert DEFAULT_SCENARIO_FILE.name == "default.yaml"
-    assert DEFAULT_SCENARIO_FILE.parent.name == "diagrams"
+    assert DEFAULT_SCENARIO.name == "default.yaml"
+    assert DEFAULT_SCENARIO.parent.name == "diagrams"
+    implicit, explicit = load_scenario(), load_scenario(DEFAULT_SCENARIO)
+    assert [d.category for d in implicit.dishes] == [d.category for d in explicit.dishes]
+    assert len(implicit.dishes) == 6
+    assert [c.name for c in implicit.cameras] == ["camera0", "camera1", "camera2"]
 
 
 def test_dish_pose_in_a_rack_frame(tmp_path):

@@ -8,9 +8,10 @@ from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import DiscreteContactApproximation, MultibodyPlant
 
+from ttp_drake.resources import MODELS_DIR
 from ttp_drake.scene import panda
 from ttp_drake.scene.dishes import dish_parts
-from ttp_drake.scene.models import MODELS_DIR, model_texts
+from ttp_drake.scene.models import model_texts
 from ttp_drake.scene.motions import arm_model, tcp_pose
 from ttp_drake.scene.sdf import Part, composite_inertia
 from ttp_drake.task import layout

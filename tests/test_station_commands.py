@@ -28,10 +28,10 @@ def test_simulate_writes_a_report_and_images(tmp_path, capsys):
 @pytest.mark.parametrize("kind", ["session", "snapshots"])
 def test_simulate_with_a_prompt_reports_the_planners_decision(tmp_path, kind):
     from ttp_drake.perception.demo import save_snapshots, snapshot_from_state
-    from ttp_drake.scene.models import MODELS_DIR
+    from ttp_drake.resources import DEFAULT_PROMPT
     from ttp_drake.task.session import Session
 
-    prompt = MODELS_DIR.parent / "diagrams" / "prompt_default.json"
+    prompt = DEFAULT_PROMPT
     if kind == "snapshots":  # the same demonstration as a person's loading seen by the cameras
         s = Session.load(prompt)
         prompt = save_snapshots(tmp_path / "snaps.json", [snapshot_from_state(st.state) for st in s.steps]

@@ -6,7 +6,7 @@ from ttp_drake.task.categories import BY_NAME, CATEGORY_NAMES, extents_m, palett
 
 
 def test_sizes_are_the_papers_converted_to_z_up():
-    # facts section 1: big_plate half-extents x, y(up), z = 0.125, 0.013, 0.131
+    # docs/paper.md §1: big_plate half-extents x, y(up), z = 0.125, 0.013, 0.131
     assert BY_NAME["big_plate"].half_extents_m == (0.125, 0.131, 0.013)
     assert BY_NAME["glass"].height_m == pytest.approx(0.138)
     assert np.allclose(extents_m("cup"), [0.15, 0.108, 0.11])

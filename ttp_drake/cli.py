@@ -11,6 +11,7 @@ import argparse
 import importlib
 import sys
 
+from ttp_drake import __version__
 from ttp_drake.errors import UserError
 
 # Modules that add commands, in the order `--help` lists them.
@@ -41,14 +42,44 @@ def _one_line(message: str) -> str:
     return text if len(text) <= MAX_MESSAGE else text[: MAX_MESSAGE - 3] + "..."
 
 
+class HelpFormatter(argparse.HelpFormatter):
+    """Every flag's help ends with its default, `(default: off)` for a switch; a flag whose
+    default is None says in its own help what happens without it (argparse's
+    ArgumentDefaultsHelpFormatter skips flags without help and prints "None")."""
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        text = action.help or ""
+        if (not action.option_strings or action.required or "default" in text
+                or action.default in (None, argparse.SUPPRESS)):
+            return text
+        shown = "off" if action.default is False and action.nargs == 0 else "%(default)s"
+        return f"{text} (default: {shown})".lstrip()
+
+
+class RawDescriptionHelpFormatter(HelpFormatter, argparse.RawDescriptionHelpFormatter):
+    """The same, keeping a command's description and epilog as written (examples of files)."""
+
+
+def _subparsers(p: argparse.ArgumentParser):
+    for action in p._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sp in action.choices.values():
+                yield sp
+                yield from _subparsers(sp)
+
+
 def parser() -> argparse.ArgumentParser:
     p = _Parser(
         prog="ttp-drake",
         description="Transformer Task Planner on a Drake dishwasher-loading station.",
     )
+    p.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in COMMAND_MODULES:
         importlib.import_module(name).register(sub)
+    for sp in (p, *_subparsers(p)):
+        raw = issubclass(sp.formatter_class, argparse.RawDescriptionHelpFormatter)
+        sp.formatter_class = RawDescriptionHelpFormatter if raw else HelpFormatter
     return p
 
 

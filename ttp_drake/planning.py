@@ -1,6 +1,6 @@
 """MakePlanningDiagram: the station's cameras -> perception -> the TTP planner's decision.
 
-The perception-to-decision half of the architecture's diagram (section 1): station (sim or,
+The perception-to-decision half of the diagram in docs/design.md §1: station (sim or,
 later, hardware) -> PointCloudFusion -> ObjectSegmenter -> Tokenizer -> TtpPlanner. The
 planner's ``decision`` output and the decision ``timestep`` input are exported, the arm's
 commands left as inputs. `ttp_drake.closed_loop.MakeClosedLoopDiagram` is the same diagram with

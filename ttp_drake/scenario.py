@@ -32,13 +32,15 @@ from pydrake.systems.sensors import CameraConfig
 from ttp_drake.errors import UserError, field_error, short
 from ttp_drake.hardware.config import MotionFactors, SafetySettings, validate_driver
 from ttp_drake.io import check_yaml_text, read_checked_yaml_text
+from ttp_drake.resources import DEFAULT_SCENARIO
 from ttp_drake.scene import panda
 from ttp_drake.task import layout
 from ttp_drake.task.categories import CATEGORY_NAMES, category
 from ttp_drake.task.scenes import MAX_PER_CATEGORY, random_scene
 from ttp_drake.validate import box_corners, boxes_overlap, integer_in, number_in, position_inside_kitchen
 
-DEFAULT_SCENARIO_FILE = Path(__file__).resolve().parents[1] / "diagrams" / "default.yaml"
+# The frames a dish's spawn pose may be given in (`X_WO.base_frame`).
+SPAWN_FRAMES = ("world", "top_rack", "bottom_rack")
 
 
 @dataclass
@@ -113,7 +115,7 @@ class Scenario:
 
 def load_scenario(filename: str | Path | None = None, scenario_name: str = "default") -> Scenario:
     """Loads and checks scenario `scenario_name` of `filename` (default: diagrams/default.yaml)."""
-    path = Path(filename) if filename is not None else DEFAULT_SCENARIO_FILE
+    path = Path(filename) if filename is not None else DEFAULT_SCENARIO
     text = read_checked_yaml_text(path, "scenario")
     return _load_text(text, scenario_name, path)
 
@@ -219,9 +221,9 @@ def validate(s: Scenario, where: str) -> None:
         if d.category not in CATEGORY_NAMES:
             raise field_error(where, f"dishes[{i}].category", d.category,
                               f"unknown category; known: {', '.join(CATEGORY_NAMES)}")
-        if (d.X_WO.base_frame or "world") not in ("world", "top_rack", "bottom_rack"):
+        if (d.X_WO.base_frame or "world") not in SPAWN_FRAMES:
             raise field_error(where, f"dishes[{i}].X_WO.base_frame", d.X_WO.base_frame,
-                              "must be world, top_rack or bottom_rack")
+                              f"must be {', '.join(SPAWN_FRAMES[:-1])} or {SPAWN_FRAMES[-1]}")
         _transform(where, f"dishes[{i}].X_WO", d.X_WO)
     r = s.random_dishes
     integer_in(where, "random_dishes.seed", r.seed, 0, 2**32 - 1)

@@ -12,14 +12,14 @@ the SAP solver) towards the desired state on the plant's per-instance input port
 - hand: `hand.position` (width, m) -> the fingers (coupled, as in the real hand) target half
   of it each, each pad squeezing with at most `hand_force_N`. Commanding a width below the
   object's drives the fingers past it, so the effort limit, not the position error, sets the
-  squeeze (facts section 6).
+  squeeze (docs/platform.md §1).
 - the dishwasher's door and racks are spring-balanced and damped (no gravity on them; they stay
   where they are pushed); their joint limits are the layout's.
 - cameras: each scenario `CameraConfig` gives its intrinsics and pose (`MakeCameras`); the
   RgbdSensor renders on demand, when a port is evaluated (at decision times), not at a frame
   rate, so simulation does not pay for images nobody reads.
 
-Ports shared with the hardware station (`ttp_drake.hardware.station`, architecture section 1):
+Ports shared with the hardware station (`ttp_drake.hardware.station`, docs/design.md §1):
 panda.position, hand.position in; panda.position_measured, panda.velocity_estimated,
 panda.state_estimated, hand.state, dishwasher.state, camera<i>.rgb_image / .depth_image /
 .X_WB out. Simulation extras (ground truth and internals; do not build a controller on them):
@@ -71,9 +71,9 @@ from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 from pydrake.systems.primitives import MatrixGain, StateInterpolatorWithDiscreteDerivative
 from pydrake.systems.sensors import RgbdSensor
 
+from ttp_drake.resources import model_path
 from ttp_drake.scenario import Scenario, dish_spawns, spawn_pose_W
 from ttp_drake.scene import panda
-from ttp_drake.scene.models import model_path
 
 HAND_KP = 2.0e5  # N/m: a finger 0.4 mm or more short of its target squeezes at the limit
 HAND_KD = 200.0  # N s/m

@@ -27,7 +27,8 @@ def register(sub) -> None:
     bsub = p.add_subparsers(dest="benchmark", required=True, metavar="NAME")
     for name, module in _available().items():
         bp = bsub.add_parser(name, help=(module.__doc__ or "").strip().splitlines()[0])
-        bp.add_argument("--json", metavar="OUT", help="also write the report as one JSON object")
+        bp.add_argument("--json", metavar="OUT",
+                        help="also write the report as one JSON object (default: printed only)")
         module.add_arguments(bp)
         bp.set_defaults(run=lambda args, m=module: _run(m, args))
 

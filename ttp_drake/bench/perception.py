@@ -41,14 +41,16 @@ PARK_Z_M = -3.0
 
 def add_arguments(p) -> None:
     p.add_argument("--scenes", type=COUNT, default=50, metavar="N", help="random scenes (default 50)")
-    p.add_argument("--seed", type=SEED, default=0, metavar="S")
+    p.add_argument("--seed", type=SEED, default=0, metavar="S", help="seed of the random scenes")
     p.add_argument("--noise", action="store_true", help="add the depth noise model to the images")
     p.add_argument("--stride", type=int_in(1, 64), default=2,
                    help="use every n-th pixel row and column (default 2)")
-    p.add_argument("--voxel-m", type=float_in(0.0, 0.1), default=0.005,
-                   help="voxel size of the fused cloud (default 0.005)")
-    p.add_argument("--min-dishes", type=int_in(0, 35), default=1)
-    p.add_argument("--max-dishes", type=int_in(0, 35), default=12)
+    p.add_argument("--voxel-m", type=float_in(0.0, 0.1), default=0.005, metavar="M",
+                   help="voxel size of the fused cloud, in metres (default 0.005)")
+    p.add_argument("--min-dishes", type=int_in(0, 35), default=1, metavar="N",
+                   help="dishes in a scene, at least")
+    p.add_argument("--max-dishes", type=int_in(0, 35), default=12, metavar="N",
+                   help="dishes in a scene, at most")
 
 
 # --- scenes -----------------------------------------------------------------------------------

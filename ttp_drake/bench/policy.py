@@ -5,15 +5,15 @@ from __future__ import annotations
 import time
 
 from ttp_drake.cli_types import COUNT, THREADS, int_in
-from ttp_drake.scene.models import MODELS_DIR
+from ttp_drake.resources import TTP_CHECKPOINT
 
 
 def add_arguments(p) -> None:
-    p.add_argument("--checkpoint", default=str(MODELS_DIR / "ttp"), help="checkpoint directory")
+    p.add_argument("--checkpoint", default=str(TTP_CHECKPOINT), help="checkpoint directory")
     p.add_argument("--prompt-steps", type=int_in(1, 1000), default=30,
                    help="steps of the prompt demonstration")
     p.add_argument("--decisions", type=COUNT, default=200, help="decisions to time")
-    p.add_argument("--threads", type=THREADS, default=1)
+    p.add_argument("--threads", type=THREADS, default=1, help="torch threads")
 
 
 def run(args) -> dict:
@@ -32,9 +32,10 @@ def run(args) -> dict:
     pref = preferences.unseen_test()[0]
     demo = None
     # The first demonstration with enough steps: the dynamic setting (dishes appearing one per
-    # step) makes long ones, ~40 steps for 14 dishes.
+    # step) makes long ones, ~40 steps for 14 dishes. At most 18 dishes: the workcell's counter
+    # holds 19 only sometimes.
     for _ in range(100):
-        demo = record_expert(random_scene(rng, int(rng.integers(10, 21))), pref, "dynamic", rng)
+        demo = record_expert(random_scene(rng, int(rng.integers(10, 19))), pref, "dynamic", rng)
         if len(demo.steps) >= args.prompt_steps:
             break
     else:

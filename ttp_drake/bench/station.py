@@ -9,7 +9,7 @@ from ttp_drake.cli_types import SECONDS
 
 def add_arguments(p) -> None:
     p.add_argument("--scenario", metavar="YAML", help="scenario file (default: diagrams/default.yaml)")
-    p.add_argument("--scenario-name", default="default", metavar="NAME")
+    p.add_argument("--scenario-name", default="default", metavar="NAME", help="which scenario of the file")
     p.add_argument("--duration", type=SECONDS, default=10.0, metavar="S", help="simulated seconds")
     p.add_argument("--decision-period", type=SECONDS, default=1.0, metavar="S",
                    help="render every camera once per this many simulated seconds")

@@ -10,8 +10,9 @@ from ttp_drake.cli_types import COUNT, THREADS
 
 
 def add_arguments(p) -> None:
-    p.add_argument("--sessions-per-preference", type=COUNT, default=100)
-    p.add_argument("--workers", type=THREADS, default=None)
+    p.add_argument("--sessions-per-preference", type=COUNT, default=100, metavar="N",
+                   help="sessions per training preference")
+    p.add_argument("--workers", type=THREADS, default=None, help="generator processes (default: all cores)")
 
 
 def run(args) -> dict:

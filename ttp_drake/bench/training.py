@@ -7,26 +7,29 @@ import time
 from pathlib import Path
 
 from ttp_drake.cli_types import COUNT, THREADS, float_in, int_in
-from ttp_drake.scene.models import MODELS_DIR
+from ttp_drake.resources import TRAIN_CONFIG, TRAINING_PREFERENCES
 
 TARGETS = {"packing_efficiency": 0.95, "inverse_edit_distance": 0.95, "temporal_efficiency": 0.90,
            "category_accuracy": 0.98}
 
 
 def add_arguments(p) -> None:
-    p.add_argument("--preferences", default=str(MODELS_DIR / "ttp" / "training_preferences.yaml"),
+    p.add_argument("--preferences", default=str(TRAINING_PREFERENCES),
                    help="training preferences (default: the shipped checkpoint's)")
-    p.add_argument("--sessions-per-preference", type=COUNT, default=20)
-    p.add_argument("--dynamic-sessions-per-preference", type=int_in(0), default=10)
-    p.add_argument("--config", default=str(MODELS_DIR / "ttp" / "train.yaml"),
+    p.add_argument("--sessions-per-preference", type=COUNT, default=20, metavar="N",
+                   help="full-visibility sessions generated per preference")
+    p.add_argument("--dynamic-sessions-per-preference", type=int_in(0), default=10, metavar="N",
+                   help="dynamic-setting sessions generated per preference")
+    p.add_argument("--config", default=str(TRAIN_CONFIG),
                    help="model and training config")
-    p.add_argument("--max-minutes", type=float_in(0.0, 1e5), default=None,
-                   help="override the config's time limit")
+    p.add_argument("--max-minutes", type=float_in(0.0, 1e5), default=None, metavar="MIN",
+                   help="training time limit in minutes (default: the config's)")
     p.add_argument("--eval-preferences", type=COUNT, default=10,
                    help="unseen preferences of the closed-loop check after each validation")
-    p.add_argument("--eval-episodes", type=COUNT, default=2)
+    p.add_argument("--eval-episodes", type=COUNT, default=2, metavar="N",
+                   help="episodes per preference of that check")
     p.add_argument("--out", default=None, help="where to keep data and checkpoint (default: a temp dir)")
-    p.add_argument("--workers", type=THREADS, default=None, help="generator processes")
+    p.add_argument("--workers", type=THREADS, default=None, help="generator processes (default: all cores)")
 
 
 def run(args) -> dict:

@@ -25,29 +25,32 @@ import argparse
 from pathlib import Path
 
 from ttp_drake.cli_types import int_in
-from ttp_drake.scene.models import MODELS_DIR
+from ttp_drake.resources import DEFAULT_PROMPT, TTP_CHECKPOINT
 
-DEFAULT_PROMPT = MODELS_DIR.parent / "diagrams" / "prompt_default.json"
-DEFAULT_CHECKPOINT = MODELS_DIR / "ttp"
 SETTLE_S = 0.5
 
 
 def register(sub) -> None:
-    p = sub.add_parser("demo", help="the main job: cameras -> tokens -> TTP -> a loaded dishwasher plan",
-                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    p.add_argument("--scenario", metavar="YAML", help="scenario file (default: diagrams/default.yaml)")
-    p.add_argument("--scenario-name", default="default", metavar="NAME")
-    p.add_argument("--prompt", default=str(DEFAULT_PROMPT), metavar="FILE",
-                   help="the demonstration: a session file or a snapshots file")
-    p.add_argument("--checkpoint", default=str(DEFAULT_CHECKPOINT), metavar="DIR")
-    p.add_argument("--policy", choices=("ttp", "expert"), default="ttp",
-                   help="expert: the scripted upper bound (needs a prompt with a preference)")
+    p = sub.add_parser("demo", help="the main job: cameras -> tokens -> TTP -> a loaded dishwasher plan")
+    add_episode_arguments(p)
     p.add_argument("--out", default="out/demo", metavar="DIR", help="where the report goes")
     p.add_argument("--no-execute", action="store_true",
                    help="stop at the plan: do not carry it out with the arm in the physics simulation")
     p.add_argument("--max-steps", type=int_in(1, 1000), default=40, metavar="N",
                    help="decisions the arm carries out at most")
     p.set_defaults(run=run)
+
+
+def add_episode_arguments(p: argparse.ArgumentParser) -> None:
+    """The flags of an episode on the closed-loop diagram (`demo`, `bench episode`)."""
+    p.add_argument("--scenario", metavar="YAML", help="scenario file (default: diagrams/default.yaml)")
+    p.add_argument("--scenario-name", default="default", metavar="NAME", help="which scenario of the file")
+    p.add_argument("--prompt", default=str(DEFAULT_PROMPT), metavar="FILE",
+                   help="the demonstration: a session file or a snapshots file")
+    p.add_argument("--checkpoint", default=str(TTP_CHECKPOINT), metavar="DIR",
+                   help="the planner's checkpoint directory")
+    p.add_argument("--policy", choices=("ttp", "expert"), default="ttp",
+                   help="expert: the scripted upper bound (needs a prompt with a preference)")
 
 
 def run(args) -> int:

@@ -10,7 +10,7 @@ def register(sub) -> None:
     c = sub.add_parser(
         "calibrate", help="fit the real-to-sim maps of the work areas from corresponding points",
         description="Fits, per work area, X_sim = A X_hw (scale and offset per horizontal axis, "
-                    "least squares, appendix A.3) and keeps the height look-up table; prints "
+                    "least squares, docs/paper.md §4) and keeps the height look-up table; prints "
                     "each area's residuals and writes the maps as YAML.",
         formatter_class=argparse.RawDescriptionHelpFormatter,
         epilog="points file (YAML), per area hardware and simulation (x, y) pairs in metres:\n"
@@ -25,12 +25,13 @@ def register(sub) -> None:
 
     p = sub.add_parser("perceive", help="render the station's cameras once and print what perception sees")
     p.add_argument("--scenario", metavar="YAML", help="scenario file (default: diagrams/default.yaml)")
-    p.add_argument("--scenario-name", metavar="NAME", default="default")
+    p.add_argument("--scenario-name", metavar="NAME", default="default", help="which scenario of the file")
     p.add_argument("--maps", metavar="FILE", help="real-to-sim maps (default: identity, as in simulation)")
     p.add_argument("--snapshot", metavar="FILE",
                    help="append what was seen to a snapshots file (a demonstration, one snapshot per "
-                        "step of a person's loading; `simulate --prompt FILE` reads it)")
-    p.add_argument("--json", metavar="OUT", help="write the detections as one JSON object")
+                        "step of a person's loading; `simulate --prompt FILE` reads it; default: none)")
+    p.add_argument("--json", metavar="OUT",
+                   help="write the detections as one JSON object (default: printed only)")
     p.set_defaults(run=run_perceive)
 
 

@@ -12,21 +12,25 @@ def register(sub) -> None:
                    help="which scenario of the file (default: default)")
     p.add_argument("--meshcat", action="store_true",
                    help="serve the scene on Meshcat (localhost only) and keep it open at the end")
-    p.add_argument("--record", metavar="OUT.html", help="save a self-contained Meshcat recording")
+    p.add_argument("--record", metavar="OUT.html",
+                   help="save a self-contained Meshcat recording (default: none)")
     p.add_argument("--duration", type=SECONDS, default=2.0, metavar="S", help="simulated seconds")
-    p.add_argument("--images", metavar="DIR", help="also save each camera's RGB and depth at the end")
-    p.add_argument("--json", metavar="OUT", help="write the report as one JSON object")
+    p.add_argument("--images", metavar="DIR",
+                   help="also save each camera's RGB and depth at the end (default: not saved)")
+    p.add_argument("--json", metavar="OUT",
+                   help="write the report as one JSON object (default: printed only)")
     p.add_argument("--prompt", metavar="FILE",
                    help="a demonstration (session or snapshots file): add perception and the planner, "
-                        "and report the planner's decision on what the cameras see at the end")
+                        "and report the planner's decision on what the cameras see at the end "
+                        "(default: none, the station alone)")
     p.add_argument("--checkpoint", metavar="DIR", default=None,
                    help="planner checkpoint for --prompt (default: models/ttp)")
     p.set_defaults(run=run_simulate)
 
     d = sub.add_parser("diagram", help="write the station's system diagram as SVG (graphviz)")
-    d.add_argument("--scenario", metavar="YAML")
-    d.add_argument("--scenario-name", metavar="NAME", default="default")
-    d.add_argument("--out", metavar="FILE.svg", required=True)
+    d.add_argument("--scenario", metavar="YAML", help="scenario file (default: diagrams/default.yaml)")
+    d.add_argument("--scenario-name", metavar="NAME", default="default", help="which scenario of the file")
+    d.add_argument("--out", metavar="FILE.svg", required=True, help="the SVG file to write")
     d.add_argument("--depth", type=int_in(0, 16), default=1, help="how many levels of subdiagrams to expand")
     d.set_defaults(run=run_diagram)
 
@@ -65,13 +69,13 @@ def run_simulate(args) -> int:
     meshcat = make_meshcat() if (args.meshcat or args.record) else None
     t0 = time.perf_counter()
     if args.prompt:
-        from ttp_drake.commands.demo import DEFAULT_CHECKPOINT
         from ttp_drake.learning.evaluate import LearnedPolicy
         from ttp_drake.perception.demo import load_prompt
         from ttp_drake.planning import MakePlanningDiagram
+        from ttp_drake.resources import TTP_CHECKPOINT
 
         prompt = load_prompt(args.prompt)
-        policy = LearnedPolicy.load(args.checkpoint or DEFAULT_CHECKPOINT)
+        policy = LearnedPolicy.load(args.checkpoint or TTP_CHECKPOINT)
         parts = MakePlanningDiagram(scenario, policy, prompt, meshcat)
         root, station = parts.diagram, parts.station
     else:

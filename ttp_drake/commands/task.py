@@ -13,9 +13,13 @@ def register(sub) -> None:
     g.add_argument("--out", required=True, metavar="DIR", help="output directory")
     g.add_argument("--preferences", metavar="FILE",
                    help="preference YAML (default: the 7 training preferences)")
-    g.add_argument("--sessions-per-preference", type=COUNT, default=100, metavar="N")
-    g.add_argument("--setting", choices=("full", "dynamic"), default="full")
-    g.add_argument("--seed", type=SEED, default=0)
+    g.add_argument("--sessions-per-preference", type=COUNT, default=100, metavar="N",
+                   help="sessions written per preference")
+    g.add_argument("--setting", choices=("full", "dynamic"), default="full",
+                   help="full: every dish on the counter from the start; dynamic: 40%% at first, then "
+                        "one more after each action once those are loaded")
+    g.add_argument("--seed", type=SEED, default=0, metavar="S",
+                   help="seed of the scenes (the sessions depend on it alone, not on --workers)")
     g.add_argument("--workers", type=THREADS, default=None, help="processes (default: all cores)")
     g.add_argument("--fresh", action="store_true",
                    help="delete the sessions an earlier generate wrote into --out (with other "
@@ -24,8 +28,9 @@ def register(sub) -> None:
 
     i = sub.add_parser("import-original",
                        help="convert the authors' original session files into session records")
-    i.add_argument("src", metavar="SRC_DIR")
-    i.add_argument("--out", required=True, metavar="DIR")
+    i.add_argument("src", metavar="SRC_DIR",
+                   help="folder of the authors' session files (searched recursively)")
+    i.add_argument("--out", required=True, metavar="DIR", help="where the session records go")
     i.set_defaults(run=run_import)
 
 

@@ -1,4 +1,4 @@
-"""Checkpoint directories (architecture section 3): `model.safetensors` (state dict only),
+"""Checkpoint directories (docs/design.md §3): `model.safetensors` (state dict only),
 `config.yaml` (the architecture, and the training recipe that made it), `card.md` and
 `card.json` (training preferences, data size, commands, metrics), and, while training,
 `trainer_state.pt` (model, optimiser, scheduler, position in the data stream, curves;

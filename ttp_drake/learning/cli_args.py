@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 
 from ttp_drake.cli_types import COUNT, SEED, THREADS, int_in
-from ttp_drake.scene.models import MODELS_DIR
+from ttp_drake.resources import GNN_IL_CHECKPOINT, GNN_RL_CHECKPOINT, TTP_CHECKPOINT
 
 SETTINGS = ("seen", "unseen_preferences", "more_objects", "dynamic")
 
@@ -15,7 +15,8 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--algorithm", choices=("imitation", "reinforce"), default="imitation",
                    help="imitation: TTP or GNN-IL on expert sessions (--data); reinforce: the GNN-RL "
                         "baseline by policy gradient on task-domain rollouts (--preferences, no data)")
-    p.add_argument("--data", help="directory of sessions (ttp-drake generate --out); imitation only")
+    p.add_argument("--data", metavar="DIR", help="directory of sessions (ttp-drake generate --out); "
+                   "imitation only, and needed there (default: none)")
     p.add_argument("--out", required=True, help="checkpoint directory to write")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoint's trainer state")
     p.add_argument("--force", action="store_true",
@@ -26,7 +27,8 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--preferences", metavar="FILE", help="with --algorithm reinforce: the preferences to "
                    "train on (default: the paper's seven training preferences)")
     p.add_argument("--generate", metavar="PREFERENCES", help="first generate fresh expert sessions for "
-                   "these preferences into --data (as `ttp-drake generate`), then train")
+                   "these preferences into --data (as `ttp-drake generate`), then train (default: none, "
+                   "--data holds the sessions already)")
     p.add_argument("--sessions-per-preference", type=COUNT, default=20, help="with --generate")
     p.add_argument("--dynamic-sessions-per-preference", type=int_in(0), default=0,
                    help="with --generate: also this many dynamic-setting sessions, into DATA/dynamic")
@@ -36,21 +38,25 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def add_evaluate_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--checkpoint", default=str(MODELS_DIR / "ttp"), help="checkpoint directory")
-    p.add_argument("--setting", choices=SETTINGS, required=True)
-    p.add_argument("--preferences", help="preference YAML to evaluate instead of the setting's own")
+    p.add_argument("--checkpoint", default=str(TTP_CHECKPOINT), help="checkpoint directory")
+    p.add_argument("--setting", choices=SETTINGS, required=True,
+                   help="which test: the training preferences on new scenes, unseen preferences, "
+                        "15-18 dishes, or dishes appearing during the episode")
+    p.add_argument("--preferences", metavar="FILE",
+                   help="preference YAML to evaluate instead of the setting's own (default: the setting's)")
     p.add_argument("--num-preferences", type=COUNT, default=20,
                    help="how many of the setting's preferences (ignored with --preferences)")
     p.add_argument("--episodes", type=COUNT, default=5, help="episodes per preference")
-    p.add_argument("--seed", type=SEED, default=0)
-    p.add_argument("--json", metavar="OUT", help="write the report as one JSON object")
+    p.add_argument("--seed", type=SEED, default=0, metavar="S", help="seed of the scenes")
+    p.add_argument("--json", metavar="OUT",
+                   help="write the report as one JSON object (default: printed only)")
     p.add_argument("--baselines", action="store_true",
                    help="also roll out the expert, random-feasible, GNN-IL and GNN-RL policies")
-    p.add_argument("--gnn-checkpoint", default=str(MODELS_DIR / "ttp" / "baselines" / "gnn_il"),
+    p.add_argument("--gnn-checkpoint", default=str(GNN_IL_CHECKPOINT),
                    help="GNN-IL checkpoint for --baselines (skipped if absent)")
-    p.add_argument("--gnn-rl-checkpoint", default=str(MODELS_DIR / "ttp" / "baselines" / "gnn_rl"),
+    p.add_argument("--gnn-rl-checkpoint", default=str(GNN_RL_CHECKPOINT),
                    help="GNN-RL checkpoint for --baselines (skipped if absent)")
     p.add_argument("--update-card", action="store_true",
                    help="record the results in the checkpoint's card.json and card.md")
     p.add_argument("--threads", type=THREADS, default=1, help="torch threads")
-    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")

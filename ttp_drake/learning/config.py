@@ -2,7 +2,7 @@
 
 A config file holds up to two sections, `model:` and `train:`; every key must be a field of
 the dataclass, of its type, or loading fails naming the file, the key and the value. The
-defaults of `ModelConfig` are the paper's sizes (facts section 2): instance embedding 256 =
+defaults of `ModelConfig` are the paper's sizes (docs/paper.md §2): instance embedding 256 =
 category 64 + pose 128 + timestep 32 + marker 32, 2 layers, 2 heads, feed-forward 512,
 50 slots and 3 slot iterations. The defaults of `TrainConfig` are the paper's recipe: SGD,
 momentum 0.9, dampening 0.1, weight decay 1e-4, lr 0.01 decayed by 0.9995 every 10 updates,
@@ -93,7 +93,7 @@ class ModelConfig:
     category_bias: bool = False
     num_slots: int = 50
     slot_iters: int = 3
-    # GNN baseline (facts section 2): 12 attributes + one-hot preference, hidden 128.
+    # GNN baseline (docs/paper.md §2): 12 attributes + one-hot preference, hidden 128.
     gnn_hidden: int = 128
     gnn_layers: int = 2
     num_preferences: int = 12

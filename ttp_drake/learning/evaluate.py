@@ -3,7 +3,7 @@
 For every preference and episode: the expert demonstrates the preference in one scene (the
 prompt; a full-visibility scene holding every category, so the demonstration shows the
 whole preference), and every policy loads a different scene (the situation) with its own
-actions changing the state. Metrics (facts section 3, `ttp_drake.task.metrics`) compare
+actions changing the state. Metrics (docs/paper.md §3, `ttp_drake.task.metrics`) compare
 each policy's episode with the expert's on the same situation (same dishes, same order of
 appearance in `dynamic`); category accuracy is teacher-forced along the expert's states.
 An invalid action (a toggle the rules forbid) ends the episode as a failure, counted in

@@ -1,7 +1,7 @@
 """The TTP model (prompt encoder with slot attention, situation decoder, pointer head) and
 the GNN-IL baseline (attention over the situation's instances with a one-hot preference).
 
-Instance embedding (facts section 2): category (bounding-box extents through Fourier
+Instance embedding (docs/paper.md §2): category (bounding-box extents through Fourier
 features and an MLP), pose (7-D through Fourier features and an MLP), timestep (learned,
 Fourier or none) and the reality marker, concatenated to `d_model`.
 

@@ -7,9 +7,9 @@ Episodes: random counter scenes (`random_scene`) for training preferences, rolle
 *sampled* from the GNN's distributions. An infeasible action (a toggle the rules forbid) ends
 its episode, as in evaluation: no reward after it, which is the only penalty it gets.
 
-Reward (the paper, appendix C.1: "+1 every time it predicts the instance to pick that has the
-category according to the preference order and whether it is placed on the preferred rack"),
-judged from the state before the step, with the expert's reading of a `Preference`:
+Reward (the paper, appendix C.1, docs/paper.md §2: "+1 every time it predicts the instance to
+pick that has the category according to the preference order and whether it is placed on the
+preferred rack"), judged from the state before the step, with the expert's reading of a `Preference`:
 
 - "the category according to the preference order" is the one the expert would pick next: of
   the first rack in `pref.rack_order` that has one of its categories waiting (visible, on the

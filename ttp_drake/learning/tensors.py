@@ -24,7 +24,6 @@ from ttp_drake.task.policy import DemoStep, Prompt
 from ttp_drake.task.tokens import MARKER_ACT, MARKER_PLACE, Tokens
 
 Seq = dict[str, np.ndarray]
-FIELDS = ("extents", "pose", "marker", "timestep", "choosable")
 
 
 def token_rows(t: Tokens, rows: list[int] | slice, choosable: np.ndarray | None = None) -> Seq:

@@ -25,8 +25,8 @@ from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, CoulombFriction
 from pydrake.multibody.tree import SpatialInertia
 from pydrake.systems.framework import DiagramBuilder
 
+from ttp_drake.resources import model_path
 from ttp_drake.scene import panda
-from ttp_drake.scene.models import model_path
 
 OPEN_M = 2 * panda.FINGER_MAX_M  # the hand's full opening
 

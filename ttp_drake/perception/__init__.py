@@ -7,7 +7,7 @@
 - `classify`: category from the median colour against the task domain's palette, checked
   against the cluster's size; an unknown colour stays unknown.
 - `objects`: per-object position and orientation, the whole cloud -> detections pipeline.
-- `real2sim`: the appendix's per-work-area maps from hardware to simulation coordinates.
+- `real2sim`: the paper's per-work-area maps (docs/paper.md §4) from hardware to simulation coordinates.
 - `observation`: detections + dishwasher state -> `task.tokens.Observation` -> tokens.
 - `demo`: a prompt from a demonstration (a session file or a sequence of snapshots).
 

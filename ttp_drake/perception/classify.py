@@ -129,8 +129,8 @@ def size_consistent(name: str, measured_extents_m: np.ndarray, in_rack: bool,
 
 def nearest_known_object(measured_extents_m: np.ndarray, in_rack: bool = False) -> str:
     """The category whose box (as it stands) is nearest the measured extents (footprint sorted,
-    then height): the appendix's mapping of a real object to the simulation object whose
-    size then replaces the measured one."""
+    then height): the paper's mapping of a real object to the simulation object whose size
+    then replaces the measured one (docs/paper.md §4)."""
     m = np.asarray(measured_extents_m, dtype=float)
     m = np.array([*sorted(m[:2], reverse=True), m[2]])
     best, best_d = CATEGORY_NAMES[0], np.inf

@@ -1,8 +1,8 @@
 """A prompt from a demonstration: a recorded session file, or a sequence of snapshots.
 
 A *snapshot* is what perception saw at one high-level step of a person's loading (the
-appendix A.1: "collect demonstration point-cloud sequences and manually segment them into
-pick-place segments"): the dishes seen (category, pose, work area) and the dishwasher's
+paper records cloud sequences of a person loading and cuts them by hand into pick-and-place
+segments, docs/paper.md §4): the dishes seen (category, pose, work area) and the dishwasher's
 state. Between two consecutive snapshots exactly one thing happened, and it is inferred:
 - the door or a rack changed: a toggle;
 - a dish left the counter and one of its category appeared in a pulled-out rack: a place,

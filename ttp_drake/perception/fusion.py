@@ -62,9 +62,6 @@ class Cloud:
     def empty() -> Cloud:
         return Cloud(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0, dtype=np.int8))
 
-    def select(self, mask: np.ndarray) -> Cloud:
-        return Cloud(self.xyz[mask], self.rgb[mask], self.area[mask])
-
 
 def _valid_depth(depth: np.ndarray, K: Intrinsics, z_range_m: tuple[float, float],
                  stride: int) -> tuple[np.ndarray, np.ndarray]:

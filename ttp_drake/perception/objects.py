@@ -2,7 +2,7 @@
 
 Position. The token pose of a dish is the centre of its bounding box. The cameras see a
 dish's top and the sides that face them, never its bottom, so the mean of the points (the
-appendix's estimator) is pulled towards the cameras and up towards the rim. We use instead:
+paper's estimator, docs/paper.md §4) is pulled towards the cameras and up towards the rim. We use instead:
 - horizontal: the mid-range of the points in the dish's own yaw frame, between the 1st and
   99th percentiles (robust to stray points, unbiased when the rim is seen all round, which
   three cameras looking down on the work areas give); for a cup, whose handle tip is a few

@@ -3,9 +3,9 @@
 The tokens come from `ttp_drake.task.tokens`, the very function the planner was trained on.
 What perception adds:
 - positions go through the real-to-sim map of their work area (the identity in simulation);
-- a dish seen in a rack is put on the nearest placement candidate of its category (the
-  appendix: "for visible already placed objects, the place pose is approximated as a fixed
-  location"), so its token is the one the planner saw in training;
+- a dish seen in a rack is put on the nearest placement candidate of its category (as the
+  paper does for visible dishes already placed, docs/paper.md §4), so its token is the one the
+  planner saw in training;
 - what the task domain's `observe` hides is dropped here too: dishes in a pushed-in rack and
   in the sink; detections of unknown category are left out of the tokens (and reported);
 - a task-domain `State` is rebuilt from the observation, so the placement candidates left

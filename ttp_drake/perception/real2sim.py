@@ -1,4 +1,5 @@
-"""Real-to-sim: the appendix's (A.3) per-work-area maps from hardware to simulation coordinates.
+"""Real-to-sim: the paper's per-work-area maps from hardware to simulation coordinates
+(appendix A.3, docs/paper.md §4).
 
 The paper works y-up, so its horizontal coordinates are (x, z) and its height is y. This
 project's world is z-up (Drake): the horizontal coordinates are (x, y) and the height is z.

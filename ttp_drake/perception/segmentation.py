@@ -178,14 +178,6 @@ def min_area_rect(xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return R, np.array([eu[k], ev[k]])
 
 
-def extent_along_axes(xy: np.ndarray, R: np.ndarray, q: float = 1.0) -> np.ndarray:
-    """Extents (2,) of points (N, 2) along R's columns, between the q-th and (100-q)-th
-    percentiles (q = 0: the full range)."""
-    local = np.asarray(xy) @ R
-    lo, hi = np.percentile(local, [q, 100.0 - q], axis=0)
-    return hi - lo
-
-
 def grid_partition(xy: np.ndarray, n_long: int, n_wide: int) -> np.ndarray:
     """Labels (N,) cutting points (N, 2) into n_long x n_wide equal cells of their smallest
     bounding rectangle: same-category dishes touching in a row (or a block) have equal

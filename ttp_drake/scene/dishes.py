@@ -9,7 +9,7 @@ stable rest under point contact), plates have a steep rim to pinch, the cup a ha
 from __future__ import annotations
 
 from ttp_drake.scene.sdf import Link, Part, link_sdf, model_sdf, ring
-from ttp_drake.task.categories import CATEGORY_NAMES, category
+from ttp_drake.task.categories import category
 
 WALL_M = 0.004  # wall thickness of every dish
 FOOT_R_M = 0.003  # four small spheres carry a resting dish (few contacts: a fast, stable rest)
@@ -115,7 +115,3 @@ def dish_sdf(name: str) -> str:
             f"(half-extents {cat.half_extents_m} m, {cat.mass_kg} kg). Primitives only; ours."
         ),
     )
-
-
-def all_dish_sdfs() -> dict[str, str]:
-    return {n: dish_sdf(n) for n in CATEGORY_NAMES}

@@ -1,4 +1,4 @@
-"""Where the shipped model files live, and the generator that writes them.
+"""The generator that writes the shipped model files (found through `ttp_drake.resources`).
 
 `python -m ttp_drake.scene.models` rewrites `models/` from the generators; the test suite
 checks the shipped files are what the generators give, so the two never drift apart.
@@ -10,9 +10,8 @@ import sys
 from pathlib import Path
 
 from ttp_drake.io import write_text_atomic
+from ttp_drake.resources import MODELS_DIR
 from ttp_drake.task.categories import CATEGORY_NAMES
-
-MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
 
 
 def model_texts() -> dict[str, str]:
@@ -27,10 +26,6 @@ def model_texts() -> dict[str, str]:
     for n in CATEGORY_NAMES:
         out[f"dishes/{n}.sdf"] = dish_sdf(n)
     return out
-
-
-def model_path(relative: str) -> Path:
-    return MODELS_DIR / relative
 
 
 def write_models(root: Path = MODELS_DIR) -> list[Path]:

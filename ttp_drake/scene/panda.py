@@ -1,4 +1,4 @@
-"""The Franka Panda arm and hand as SDFormat, from Franka's published numbers (facts section 7).
+"""The Franka Panda arm and hand as SDFormat, from Franka's published numbers (docs/platform.md §2).
 
 Kinematics: Craig's modified DH parameters; a joint's frame sits at
 Trans_x(a_{i-1}) Rot_x(alpha_{i-1}) Trans_z(d_i) of its parent, its axis is z. Limits (position,
@@ -215,7 +215,7 @@ def add_panda(plant):
     from pydrake.math import RigidTransform, RotationMatrix
     from pydrake.multibody.parsing import Parser
 
-    from ttp_drake.scene.models import model_path
+    from ttp_drake.resources import model_path
     from ttp_drake.task import layout
 
     parser = Parser(plant)

@@ -18,10 +18,6 @@ class Plan:
     waypoints: list[motions.Waypoint] = field(default_factory=list)
     label: str = "hold"
 
-    @property
-    def end_s(self) -> float:
-        return self.waypoints[-1].t_s if self.waypoints else 0.0
-
 
 def hold(q: np.ndarray, width_m: float, t_s: float, label: str = "hold") -> Plan:
     return Plan([motions.Waypoint(t_s, np.asarray(q, float), width_m)], label)

@@ -42,7 +42,6 @@ CATEGORIES: tuple[Category, ...] = (
 
 CATEGORY_NAMES: tuple[str, ...] = tuple(c.name for c in CATEGORIES)
 BY_NAME: dict[str, Category] = {c.name: c for c in CATEGORIES}
-BY_ORIGINAL_NAME: dict[str, Category] = {c.original_name: c for c in CATEGORIES}
 
 # Prefixes of the authors' ReplicaCAD object names (category_vocab.json of their code).
 ORIGINAL_OBJECT_PREFIX: dict[str, str] = {

@@ -2,7 +2,7 @@
 
 Full visibility shows every dish at the start. In the dynamic (partial visibility) setting
 40% of the dishes are visible at the start; once every visible dish is off the counter
-and both racks are in, one new dish appears after every action (facts section 1).
+and both racks are in, one new dish appears after every action (docs/paper.md §1).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Rollout metrics exactly as facts section 3 defines them, each in [0, 1].
+"""Rollout metrics exactly as docs/paper.md §3 defines them, each in [0, 1].
 
 - packing efficiency PE = (TPE + BPE) / 2, where TPE = (# dishes the policy put in the top
   rack whose category belongs to the top rack under the preference) / (# the expert put

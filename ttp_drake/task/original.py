@@ -1,4 +1,4 @@
-"""Import the authors' original session files (facts section 5) into session records.
+"""Import the authors' original session files (docs/paper.md §5) into session records.
 
 The original records are y-up, name objects "<ReplicaCAD name>:<id>" and code actions as
 `toggle-0|1|2` (bottom rack, door, top rack), `pickplace-True|False` (True = top rack),

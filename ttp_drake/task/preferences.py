@@ -1,6 +1,6 @@
 """Preferences: which rack is loaded first and the ordered categories of each rack.
 
-The YAML contract (architecture section 3), one preference or a list of them::
+The YAML contract (docs/design.md §3), one preference or a list of them::
 
     name: bottom-first-bowls
     first_rack: bottom            # top | bottom
@@ -207,13 +207,6 @@ def training(n: int = NUM_TRAINING) -> tuple[Preference, ...]:
 def seen_test(n: int = NUM_TRAINING) -> tuple[Preference, ...]:
     """Seen-test preferences: the training ones, evaluated on new scenes."""
     return training(n)
-
-
-def by_name(name: str) -> Preference:
-    for p in space():
-        if p.canonical_name == name:
-            return p
-    raise UserError(f"no preference named {name!r} in the preference space")
 
 
 def main() -> None:

@@ -1,6 +1,6 @@
 """The dishwasher world's state, its actions and the rules that say which are feasible.
 
-Rules (facts section 1): a rack loads only when pulled out; racks move only with the door
+Rules (docs/paper.md §1): a rack loads only when pulled out; racks move only with the door
 open; the door closes only with both racks in; a rack holds at most 8 dishes and a placed
 dish removes every candidate whose footprint overlaps it. An infeasible action raises
 `InfeasibleAction`: nothing in the domain silently skips one.
@@ -18,7 +18,6 @@ from ttp_drake.task import layout
 from ttp_drake.task.layout import MAX_DISHES_PER_RACK, RACKS, Candidate
 
 Location = Literal["counter", "top", "bottom", "sink"]
-ToggleTarget = Literal["door", "top", "bottom"]
 TOGGLE_TARGETS: tuple[str, ...] = ("door", "top", "bottom")
 
 

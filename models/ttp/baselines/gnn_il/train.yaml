@@ -1,4 +1,4 @@
-# GNN-IL baseline (facts section 2): attention GNN over the instances, input 12 attributes +
+# GNN-IL baseline (docs/paper.md §2): attention GNN over the instances, input 12 attributes +
 # a one-hot of the training preference (its size grows to the number of training
 # preferences; an unseen preference is all zeros), hidden 128, Adam lr 0.01, weight decay
 # 1e-3, batches of 32 decisions. Trained on the same sessions as the shipped TTP. One change:

@@ -1,5 +1,5 @@
-# GNN-RL baseline (facts section 2, appendix C.1): the GNN-IL network (attention GNN over the
-# situation's instances, 12 attributes + a one-hot of the training preference, hidden 128),
+# GNN-RL baseline (docs/paper.md §2; the paper's appendix C.1): the GNN-IL network (attention
+# GNN over the situation's instances, 12 attributes + a one-hot of the training preference, hidden 128),
 # trained by REINFORCE in the task domain (ttp_drake/learning/reinforce.py) on the TTP's
 # training preferences, with no sessions and no expert. Reward: the paper's +1 per pick of the
 # category the preference order says comes next, placed on its preferred rack; plus one term of
