@@ -9,8 +9,9 @@ def register(sub) -> None:
     c = hw.add_parser("check", help="connect and report robot, hand and cameras; moves nothing "
                                     "without --move-home")
     c.add_argument("--scenario", metavar="YAML", required=True, help="a hardware scenario file")
-    c.add_argument("--scenario-name", metavar="NAME", default="default")
-    c.add_argument("--json", metavar="OUT", help="also write the report as one JSON object")
+    c.add_argument("--scenario-name", metavar="NAME", default="default", help="which scenario of the file")
+    c.add_argument("--json", metavar="OUT",
+                   help="also write the report as one JSON object (default: printed only)")
     c.add_argument("--move-home", action="store_true",
                    help="move the arm to the scenario's panda.q0 (checked by the envelope, at "
                         "driver.motion_factors.home of the dynamics factor)")
