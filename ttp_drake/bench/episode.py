@@ -13,10 +13,14 @@ import time
 
 
 def add_arguments(p) -> None:
-    from ttp_drake.commands.demo import add_episode_arguments
+    from ttp_drake.commands.demo import DEFAULT_CHECKPOINT, DEFAULT_PROMPT
 
-    add_episode_arguments(p)
-    p.add_argument("--max-steps", type=int, default=40, metavar="N", help="decisions carried out at most")
+    p.add_argument("--scenario", metavar="YAML", help="scenario file (default: diagrams/default.yaml)")
+    p.add_argument("--scenario-name", default="default", metavar="NAME")
+    p.add_argument("--prompt", default=str(DEFAULT_PROMPT), metavar="FILE")
+    p.add_argument("--checkpoint", default=str(DEFAULT_CHECKPOINT), metavar="DIR")
+    p.add_argument("--policy", choices=("ttp", "expert"), default="ttp")
+    p.add_argument("--max-steps", type=int, default=40, metavar="N")
 
 
 def run(args) -> dict:

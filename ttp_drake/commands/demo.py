@@ -27,6 +27,8 @@ from pathlib import Path
 from ttp_drake.cli_types import int_in
 from ttp_drake.resources import DEFAULT_PROMPT, TTP_CHECKPOINT
 
+DEFAULT_CHECKPOINT = TTP_CHECKPOINT  # callers are moving to ttp_drake.resources
+
 SETTLE_S = 0.5
 
 

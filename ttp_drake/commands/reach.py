@@ -15,9 +15,8 @@ def register(sub) -> None:
                    help="counter grid spacing in metres (default: 0.05)")
     p.add_argument("--steps", type=int, default=7, metavar="N",
                    help="door angles and rack positions checked per handle (default: 7)")
-    p.add_argument("--json", metavar="OUT",
-                   help="write every set, place by place, as JSON (default: printed only)")
-    p.add_argument("--plot", metavar="OUT.png", help="write a top view coloured by reach (default: none)")
+    p.add_argument("--json", metavar="OUT", help="write every set, place by place, as JSON")
+    p.add_argument("--plot", metavar="OUT.png", help="write a top view coloured by reach")
     p.set_defaults(run=run)
 
 
