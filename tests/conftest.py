@@ -20,9 +20,9 @@ def original_sessions() -> Path:
 
 @pytest.fixture
 def franky_server():
-    """franky-sim on 127.0.0.1 in a process of its own (tests/franky_sim_process.py)."""
+    """franky-sim on 127.0.0.1 in a process of its own (ttp_drake.hardware.sim_server)."""
     pytest.importorskip("franky_sim")
-    from franky_sim_process import franky_sim_process
+    from ttp_drake.hardware.sim_server import franky_sim_process
 
     with franky_sim_process() as proc:
         yield proc

@@ -6,12 +6,12 @@ import time
 
 import numpy as np
 import pytest
-from franky_sim_process import franky_sim_process
 
 from ttp_drake.errors import UserError
 from ttp_drake.hardware.config import SafetySettings
 from ttp_drake.hardware.franka import hand_command
 from ttp_drake.hardware.realsense import depth_to_image, image_to_depth_u16
+from ttp_drake.hardware.sim_server import franky_sim_process
 from ttp_drake.resources import HARDWARE_SCENARIO as HARDWARE_YAML
 from ttp_drake.scenario import HardwareDriver, load_scenario
 from ttp_drake.task import layout
@@ -192,9 +192,8 @@ def test_the_closed_loop_drives_the_hardware_station(franka_sim):
     """The same closed-loop diagram on the hardware station: perception through the RealSense
     drivers, the planner's first decision (the door is open: pull the top rack out), its
     primitive streamed to the arm and hand through franky (franky-sim on 127.0.0.1), the arm
-    going where the plan ends, the dishwasher's book-keeping updated. (franky-sim's robot stands
-    on its floor, not on a pedestal, so what the primitives reach near or below the base's
-    height its floor stops.)"""
+    going where the plan ends, the dishwasher's book-keeping updated. (franky-sim's robot
+    stands on a pedestal of the layout's height.)"""
     from pydrake.systems.analysis import Simulator
 
     from ttp_drake.closed_loop import MakeClosedLoopDiagram, run_episode
@@ -208,8 +207,8 @@ def test_the_closed_loop_drives_the_hardware_station(franka_sim):
     sim_scenario, sim_station, sim_ctx = sim_station_at_rest()
     # The plans move joints at up to 1.5 rad/s; the rack-pull plan takes joint 5 to 2.888 rad,
     # 0.010 rad from its stop (the planner's inverse kinematics uses the whole joint ranges),
-    # which the default 0.05 rad margin refuses. franky-sim's floor blocks the hand short of
-    # the handle, where the tracking bound would stop the arm (as it should): no bound here.
+    # which the default 0.05 rad margin refuses. franky-sim on the loaded test machine fell
+    # 0.5 rad behind these plans in one run of two: no tracking bound here.
     scenario = _hardware_scenario(relative_dynamics_factor=1.0, position_margin_rad=0.0,
                                   tracking_error_rad=10.0)
     scenario.dishwasher.door_rad = layout.DISHWASHER.door_open_rad
@@ -228,7 +227,6 @@ def test_the_closed_loop_drives_the_hardware_station(franka_sim):
                                   station=MakeHardwareStation(scenario, arm, gripper, cams))
     simulator = Simulator(parts.diagram)
     simulator.set_target_realtime_rate(robot_clock_rate(arm))
-    q_start = np.array(arm.current_joint_state.position)
     rep = run_episode(parts, simulator, max_steps=1, settle_s=0.5)
     assert [s.primitive for s in rep.steps] == ["pull out the top rack"] and rep.steps[0].ok, rep.steps
     assert rep.where == {} and rep.failure == "out of steps (1)"
@@ -236,9 +234,7 @@ def test_the_closed_loop_drives_the_hardware_station(franka_sim):
     simulator.AdvanceTo(ctx.get_time() + 5.0)
     plan = parts.controller.plan(parts.controller.GetMyContextFromRoot(ctx))
     q = parts.diagram.GetOutputPort("panda.position_measured").Eval(ctx)
-    # franky-sim's floor stops the hand a few cm short of the handle's height; the arm went
-    # there all the same
     goal = plan.waypoints[-1].q
-    assert np.linalg.norm(q - goal) < 0.25 * np.linalg.norm(q_start - goal)
+    assert np.max(np.abs(q - goal)) < 0.05, q - goal
     dw = parts.diagram.GetOutputPort("dishwasher.state").Eval(ctx)[:3]
     assert dw == pytest.approx([layout.DISHWASHER.door_open_rad, layout.rack("top").travel_m, 0.0])

@@ -11,10 +11,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from ttp_drake.resources import HARDWARE_SCENARIO
 from ttp_drake.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
-HARDWARE_YAML = ROOT / "diagrams" / "hardware.yaml"
+HARDWARE_YAML = HARDWARE_SCENARIO
 ARM_ONLY_YAML = """
 default:
   hardware: true

@@ -9,12 +9,13 @@ import numpy as np
 import pytest
 
 from ttp_drake.hardware.stopping import FrankaError
+from ttp_drake.resources import HARDWARE_SCENARIO
 from ttp_drake.scenario import load_scenario
 
 
 def _scenarios():
     sim = dataclasses.replace(load_scenario(), cameras=[])
-    hw = load_scenario(__import__("test_hardware").HARDWARE_YAML)
+    hw = load_scenario(HARDWARE_SCENARIO)
     driver = dataclasses.replace(hw.driver, interface="lcm", franka_hostname="127.0.0.1", realtime=False,
                                  relative_dynamics_factor=0.3,
                                  realsense_serials=[])

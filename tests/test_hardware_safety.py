@@ -16,12 +16,13 @@ import pytest
 from ttp_drake.hardware.config import Box, SafetySettings
 from ttp_drake.hardware.envelope import EnvelopeError, SafetyEnvelope
 from ttp_drake.hardware.limits import FR3, PANDA
+from ttp_drake.resources import HARDWARE_SCENARIO
 from ttp_drake.scenario import load_scenario
 from ttp_drake.scene import panda
 from ttp_drake.task import layout
 
 HOME = np.array(panda.HOME_Q)
-HARDWARE_YAML = Path(__file__).resolve().parents[1] / "diagrams" / "hardware.yaml"
+HARDWARE_YAML = HARDWARE_SCENARIO
 
 
 def _q_with_tcp_at(p_W):
