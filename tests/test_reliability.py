@@ -78,6 +78,16 @@ def test_duplicate_keys_nonfinite_numbers_and_alias_bombs(tmp_path):
         read_json(j, "session")
 
 
+def test_oversized_file_is_refused_before_parsing(tmp_path):
+    from ttp_drake.io import MAX_TEXT_BYTES
+
+    big = tmp_path / "big.yaml"
+    with open(big, "wb") as f:  # sparse: no disk written
+        f.truncate(MAX_TEXT_BYTES + 1)
+    with pytest.raises(UserError, match=f"big.yaml: larger than {MAX_TEXT_BYTES} bytes"):
+        preferences.load(big)
+
+
 def test_scenario_duplicate_block_and_impossible_scenes(tmp_path):
     from ttp_drake.scenario import load_scenario
 
