@@ -11,7 +11,7 @@ from ttp_drake.errors import UserError
 from ttp_drake.hardware.config import SafetySettings
 from ttp_drake.hardware.franka import hand_command
 from ttp_drake.hardware.realsense import depth_to_image, image_to_depth_u16
-from ttp_drake.hardware.sim_server import franky_sim_process
+from ttp_drake.hardware.sim_server import clock_rate, franky_sim_process
 from ttp_drake.resources import HARDWARE_SCENARIO as HARDWARE_YAML
 from ttp_drake.scenario import HardwareDriver, load_scenario
 from ttp_drake.task import layout
@@ -96,22 +96,6 @@ def _hardware_scenario(relative_dynamics_factor=0.2, position_margin_rad=0.05, t
     return dataclasses.replace(s, driver=HardwareDriver(
         franka_hostname="127.0.0.1", realtime=False, relative_dynamics_factor=relative_dynamics_factor,
         realsense_serials=["software"] * 3, safety=safety))
-
-
-def robot_clock_rate(robot, wall_s=0.5) -> float:
-    """How fast franky-sim's clock runs against the wall clock (on the shared 2-core machine,
-    0.3-0.9): a diagram streaming to it runs at that rate, as it would in real time on a
-    robot that keeps its 1 kHz."""
-    import franky
-
-    q = robot.current_joint_state.position
-    robot.move(franky.JointMotion(q.tolist(), return_when_finished=False), asynchronous=True)
-    t0, w0 = robot.state.time.to_sec(), time.monotonic()
-    time.sleep(wall_s)
-    rate = (robot.state.time.to_sec() - t0) / (time.monotonic() - w0)
-    robot.move(franky.JointStopMotion(), asynchronous=True)
-    robot.join_motion(2.0)
-    return min(1.0, rate)
 
 
 @pytest.mark.slow
@@ -226,7 +210,7 @@ def test_the_closed_loop_drives_the_hardware_station(franka_sim):
     parts = MakeClosedLoopDiagram(scenario, ExpertPolicy(), prompt,
                                   station=MakeHardwareStation(scenario, arm, gripper, cams))
     simulator = Simulator(parts.diagram)
-    simulator.set_target_realtime_rate(robot_clock_rate(arm))
+    simulator.set_target_realtime_rate(clock_rate(arm))
     rep = run_episode(parts, simulator, max_steps=1, settle_s=0.5)
     assert [s.primitive for s in rep.steps] == ["pull out the top rack"] and rep.steps[0].ok, rep.steps
     assert rep.where == {} and rep.failure == "out of steps (1)"
