@@ -150,6 +150,23 @@ def test_where_a_dish_is():
     assert where_is(np.array([0.3, 1.6, 0.02])) == "floor"
 
 
-def test_closing_the_flat_door_is_reported_out_of_reach():
-    with pytest.raises(P.CannotExecute, match="out of the arm's reach"):
-        P.close_door(motions.arm_model(), motions.panda.HOME_Q, 0.0)
+def test_door_plans_grip_its_handle_on_both_ends_of_the_swing():
+    """Opening pinches the bar on the shut door's top edge; closing the same bar, now at the
+    open door's free end; both plans are collision-free for the arm (a Workcell check)."""
+    from ttp_drake.manipulation.reach import Workcell
+
+    cell = Workcell()
+    open_rad = layout.DISHWASHER.door_open_rad
+    opening = P.open_door(cell.bind((0.0, 0.0, 0.0), hand_may_touch=True, moved="door"),
+                          motions.panda.HOME_Q, 0.0)
+    closing = P.close_door(cell.bind((open_rad, 0.0, 0.0), hand_may_touch=True, moved="door"),
+                           motions.panda.HOME_Q, 0.0, open_rad)
+    m = motions.arm_model()
+    bar_shut = P.door_handle_pose(0.0).translation()
+    bar_open = P.door_lift_pose(open_rad).translation()
+    assert min(np.linalg.norm(motions.tcp_pose(m, w.q).translation() - bar_shut) for w in opening) < 2e-3
+    assert min(np.linalg.norm(motions.tcp_pose(m, w.q).translation() - bar_open) for w in closing) < 2e-3
+    assert bar_open[2] > 0.1, "the open door's handle is above the floor, where the hand takes it"
+    # The push ends past the shut door's outer face.
+    end = motions.tcp_pose(m, closing[-1].q).translation()
+    assert end[0] < layout.DISHWASHER.front_x_m - layout.DISHWASHER.door_thickness_m

@@ -362,106 +362,64 @@ def test_meshcat_recording_renders_in_headless_chromium(tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("rack, pitch_deg", [("top", 0.0), ("bottom", 15.0)])
-def test_hand_pulls_a_rack_out_by_its_handle(rack, pitch_deg):
-    """Fingers closing across the handle bar (a firm 60 N grip), the hand pulls straight back
-    40 cm."""
-    from ttp_drake.scene.dishwasher import RACK_HANDLE_GAP_M, RACK_WIRE_M
+@pytest.mark.parametrize("rack", layout.RACKS)
+def test_hand_pulls_a_rack_out_and_pushes_it_in_by_its_handle(rack):
+    """The rack primitive in physics, the door open: the fingers close across the handle bar
+    and pull the rack out (by friction), let go; then the closed fingertips push it back in
+    to its limit. The other rack does not move."""
+    from ttp_drake.manipulation import primitives as P
+    from ttp_drake.manipulation.reach import Workcell
 
     s = Scenario(dishwasher=DishwasherInit(door_rad=layout.DISHWASHER.door_open_rad))
-    s.panda.hand_force_N = 60.0
+    s.cameras = []
     station, sim, ctx = _sim(s)
-    m = motions.arm_model()
-    r = layout.rack(rack)
-    bar = np.array([r.center_in_x_m - r.inner_size_m[0] / 2 - RACK_WIRE_M / 2, 0.0,
-                    r.floor_z_m + r.wall_height_m + RACK_HANDLE_GAP_M[rack]])
-    # Hand pointing forward (tilted down by pitch_deg), fingers closing across the bar, the
-    # wrist below the hand (clear of the rack above).
-    R = RotationMatrix.MakeYRotation(np.radians(pitch_deg)) @ RotationMatrix(
-        np.array([[0, 0, 1.0], [1.0, 0, 0], [0, 1.0, 0]])) @ RotationMatrix.MakeZRotation(np.pi)
-    approach = R.matrix()[:, 2]
-    grip = bar + 0.015 * approach  # the bar in the middle of the pads
-    q0 = np.array(s.panda.q0)
-    qa = motions.solve_ik(m, RigidTransform(R, grip - 0.10 * approach), q0)
-    qb = motions.solve_ik(m, RigidTransform(R, grip), qa)
-    pull = motions.straight_line(m, RigidTransform(R, grip), RigidTransform(R, grip - [0.40, 0, 0]),
-                                 qb, 3.8, 5.8, 0.0)
-    motions.run_waypoints(sim, station, [W(0, q0, 0.08), W(0.5, q0, 0.03), W(2.0, qa, 0.03),
-                                         W(3.0, qb, 0.03), W(3.5, qb, 0.0), W(3.8, qb, 0.0)]
-                          + pull[1:] + [W(6.1, pull[-1].q, 0.0)])
-    q = station.GetOutputPort("dishwasher.state").Eval(ctx)[:3]
-    width = station.GetOutputPort("hand.state").Eval(ctx)[0]
+    cell = Workcell()
+    state = station.GetOutputPort("dishwasher.state")
     i, other = (1, 2) if rack == "top" else (2, 1)
-    assert 0.33 < q[i] <= r.travel_m + 1e-3, f"the {rack} rack came out {q[i]:.3f} m"
-    assert q[other] == pytest.approx(0.0, abs=1e-6)
-    assert 0.008 < width < 0.016, "still holding the 12 mm bar"
+    for goal in (P.RACK_PULL_M, 0.0):
+        dw = np.array(state.Eval(ctx)[:3])
+        q = station.GetOutputPort("panda.position_measured").Eval(ctx)
+        model = cell.bind(dw, hand_may_touch=True, moved=f"{rack}_rack")
+        plan = P.move_rack(model, q, ctx.get_time(), rack, float(dw[i]), goal)
+        motions.run_waypoints(sim, station, plan)
+        out = float(state.Eval(ctx)[i])
+        if goal > 0:
+            assert out > 0.33, f"the {rack} rack came out only {out:.3f} m"
+        else:
+            assert out == pytest.approx(0.0, abs=0.02), f"the {rack} rack is still {out:.3f} m out"
+        assert float(state.Eval(ctx)[other]) == pytest.approx(0.0, abs=1e-3), "the other rack stayed"
 
 
 @pytest.mark.slow
-def test_hand_opens_the_closed_door_by_its_handle():
-    """Pinch the door's handle bar and pull it 0.3 rad open, let go, reach over the top edge
-    and push the door's inner face down along its arc until the hinge's limit stops it."""
-    from ttp_drake.scene.dishwasher import HANDLE_GAP_M
+def test_hand_opens_and_closes_the_door_by_contact():
+    """The door primitives in physics, both racks in: the handle on the door's top edge pinched
+    from above and pulled open, the door pushed down flat to the hinge's limit; then the same
+    handle (now at the open door's free end) pinched from above and lifted along the arc, and
+    the door pushed shut by the front of the hand against the hinge's other limit."""
+    from ttp_drake.manipulation import primitives as P
+    from ttp_drake.manipulation.reach import Workcell
 
     d = layout.DISHWASHER
     s = Scenario()
+    s.cameras = []
     station, sim, ctx = _sim(s)
-    m = motions.arm_model()
-    R_fwd = RotationMatrix(np.array([[0, 0, 1.0], [1.0, 0, 0], [0, 1.0, 0]]))  # close along z
-    R_down = motions.R_WG_DOWN_X
-
-    def X_WD(theta):  # the door's hinge frame at opening angle theta
-        return RigidTransform(RotationMatrix.MakeYRotation(-theta), [d.front_x_m, 0, d.hinge_z_m])
-
-    p_D_bar = np.array([-d.door_thickness_m - HANDLE_GAP_M, 0, d.door_length_m - 0.06])
-    X_DG = X_WD(0).inverse() @ RigidTransform(R_fwd, (X_WD(0) @ p_D_bar) + [0.015, 0, 0])
-
-    def on_inner_face(theta, s_m=0.45, depth_m=0.01):  # TCP with the fingertips on the face
-        u = np.array([-np.sin(theta), 0, np.cos(theta)])
-        n = np.array([np.cos(theta), 0, np.sin(theta)])
-        tip = np.array([d.front_x_m, 0, d.hinge_z_m]) + s_m * u - depth_m * n
-        return RigidTransform(R_down, tip + [0, 0, 0.01])
-
-    q0 = np.array(s.panda.q0)
-    X_grip = X_WD(0) @ X_DG
-    qa = motions.solve_ik(m, RigidTransform(R_fwd, X_grip.translation() - [0.10, 0, 0]), q0)
-    qb = motions.solve_ik(m, X_grip, qa)
-    plan = [W(0, q0, 0.08), W(1.5, qa, 0.03), W(2.5, qb, 0.03), W(3.3, qb, 0.0), W(3.8, qb, 0.0)]
-    th_pull, q = 0.3, qb
-    for i in range(1, 9):  # the grasp rides the door's rotation
-        q = motions.solve_ik(m, X_WD(th_pull * i / 8) @ X_DG, q)
-        plan.append(W(3.8 + 2.0 * motions.smooth_time(i / 8), q, 0.0, smooth=False))
-    X_rel = X_WD(th_pull) @ X_DG
-    plan.append(W(6.3, q, 0.03))  # let go
-    top_edge = X_WD(th_pull) @ np.array([0, 0, d.door_length_m])
-    X_back = RigidTransform(R_fwd, X_rel.translation() - [0.06, 0, 0])
-    X_up = RigidTransform(R_fwd, [X_back.translation()[0], 0, top_edge[2] + 0.12])
-    X_touch = on_inner_face(th_pull, depth_m=0.0)
-    X_above = RigidTransform(R_down, [X_touch.translation()[0], 0, X_up.translation()[2]])
-    t = 6.3
-    plan += motions.straight_line(m, X_rel, X_back, q, t, t + 0.7, 0.03)[1:]
-    plan += motions.straight_line(m, X_back, X_up, plan[-1].q, t + 0.7, t + 1.7, 0.03)[1:]
-    q_turn = motions.solve_ik(m, RigidTransform(R_down, X_up.translation()), plan[-1].q)
-    plan.append(W(t + 2.7, q_turn, 0.0))
-    plan += motions.straight_line(m, RigidTransform(R_down, X_up.translation()), X_above, q_turn,
-                                  t + 2.7, t + 3.7, 0.0)[1:]
-    plan += motions.straight_line(m, X_above, X_touch, plan[-1].q, t + 3.7, t + 4.7, 0.0)[1:]
-    q, t = plan[-1].q, t + 4.7
-    for i in range(1, 17):  # push along the arc, down to flat
-        q = motions.solve_ik(m, on_inner_face(th_pull + (1.5 - th_pull) * i / 16), q)
-        plan.append(W(t + 3.0 * motions.smooth_time(i / 16), q, 0.0, smooth=False))
-    plan.append(W(t + 3.5, q, 0.0))
+    cell = Workcell()
+    state = station.GetOutputPort("dishwasher.state")
     seen = []
-    motions.run_waypoints(
-        sim, station, plan,
-        monitor=lambda c: seen.append(station.GetOutputPort("dishwasher.state").Eval(c)[:3]))
-    seen = np.array(seen)
-    times = np.arange(1, len(seen) + 1) * 0.01
-    assert seen[times <= 3.8, 0].max() < 0.01, "the door stayed shut until pulled"
-    assert seen[np.abs(times - 6.3) < 0.05, 0].min() > 0.2, "pulled open by the handle"
-    assert seen[-1, 0] == pytest.approx(d.door_open_rad, abs=0.03), "pushed flat"
-    assert seen[:, 0].max() < d.door_open_rad + 1e-3 and seen[:, 0].min() > -1e-3
-    assert np.allclose(seen[:, 1:], 0.0, atol=1e-6), "the racks did not move"
+    plan = P.open_door(cell.bind((0.0, 0.0, 0.0), hand_may_touch=True, moved="door"), s.panda.q0, 0.0)
+    motions.run_waypoints(sim, station, plan, monitor=lambda c: seen.append(state.Eval(c)[:3]))
+    opened = np.array(state.Eval(ctx)[:3])
+    assert max(v[0] for v in seen[:50]) < 0.01, "shut until the handle is pulled"
+    assert opened[0] == pytest.approx(d.door_open_rad, abs=0.03), "pushed flat"
+    q = station.GetOutputPort("panda.position_measured").Eval(ctx)
+    plan = P.close_door(cell.bind(opened, hand_may_touch=True, moved="door"), q, ctx.get_time(), opened[0])
+    lifted = []
+    motions.run_waypoints(sim, station, plan, monitor=lambda c: lifted.append(state.Eval(c)[0]))
+    sim.AdvanceTo(ctx.get_time() + 1.0)
+    end = np.array(state.Eval(ctx)[:3])
+    assert min(lifted) < 1.0, "lifted by its handle"
+    assert end[0] == pytest.approx(0.0, abs=0.02), f"shut: the door is at {end[0]:.3f} rad"
+    assert np.allclose(end[1:], 0.0, atol=1e-3), "both racks stayed in"
 
 
 def test_default_dishes_are_within_reach():
@@ -563,31 +521,6 @@ def test_cup_placed_at_a_rack_candidate_rests_there():
     X = dish_poses(station, ctx)[station_dishes(station)[0].name]
     assert np.linalg.norm(X.translation() - goal) < 0.01, (X.translation(), goal)
     assert X.rotation().ToAngleAxis().angle() < 0.05, "upright"
-
-
-@pytest.mark.slow
-def test_every_rack_candidate_is_within_reach():
-    """The hand can be put top-down over the top centre of a dish at any placement candidate
-    of either pulled-out rack (some yaw of the hand; IK only)."""
-    from ttp_drake.task.categories import CATEGORY_NAMES
-
-    m = motions.arm_model()
-    q0 = np.array(Scenario().panda.q0)
-    missing = []
-    for rack in layout.RACKS:
-        for cat in CATEGORY_NAMES:
-            for cand in layout.candidates(rack, cat):
-                p = layout.dish_in_rack_pose_W(cand, True)[:3] + [0, 0, cand.half_extents_m[2]]
-                for yaw in (0.0, np.pi / 2, np.pi, -np.pi / 2):
-                    R = motions.R_WG_DOWN_Y @ RotationMatrix.MakeZRotation(yaw)
-                    try:
-                        motions.solve_ik(m, RigidTransform(R, p), q0)
-                        break
-                    except motions.IkFailed:
-                        continue
-                else:
-                    missing.append((rack, cat, cand.index))
-    assert not missing, missing
 
 
 @pytest.mark.slow

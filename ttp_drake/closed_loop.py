@@ -27,6 +27,7 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 
 from ttp_drake.manipulation import primitives as P
 from ttp_drake.manipulation.actions import plan_action, rack_target_W
+from ttp_drake.manipulation.reach import Workcell
 from ttp_drake.perception.observation import (
     MASK_RADIUS_M,
     DishMask,
@@ -36,7 +37,6 @@ from ttp_drake.perception.observation import (
 )
 from ttp_drake.planning import add_planner
 from ttp_drake.scenario import Scenario
-from ttp_drake.scene import motions
 from ttp_drake.station import MakeStation, dish_poses, station_dishes
 from ttp_drake.systems.perception import PerceptionSystems
 from ttp_drake.systems.pick_place_controller import PickPlaceController, Plan
@@ -96,6 +96,7 @@ class EpisodeReport:
     left: list[tuple] = field(default_factory=list)  # (category, xy, why) of masked dishes
     sim_time_s: float = 0.0
     wall_s: float = 0.0
+    door_closed: bool = False  # measured at the end (the dishwasher's state)
 
     def summary(self) -> dict:
         counts: dict[str, int] = {}
@@ -127,8 +128,8 @@ RACK_STROKES = 3  # a slide whose grip slipped is finished by gripping the handl
 SLIDE_TOLERANCE_M = 0.02
 
 
-def _finish_slide(parts: ClosedLoopDiagram, simulator: Simulator, model, rack_name: str, name: str,
-                  settle_s: float) -> str:
+def _finish_slide(parts: ClosedLoopDiagram, simulator: Simulator, cell: Workcell, rack_name: str,
+                  name: str, settle_s: float) -> str:
     """Grip the handle again and slide on while the measured slide is short of the goal."""
     d, ctx = parts.diagram, simulator.get_mutable_context()
     i = 1 if rack_name == "top" else 2
@@ -138,6 +139,8 @@ def _finish_slide(parts: ClosedLoopDiagram, simulator: Simulator, model, rack_na
         if abs(out - goal) <= SLIDE_TOLERANCE_M:
             break
         q = d.GetOutputPort("panda.position_measured").Eval(ctx)
+        model = cell.bind(d.GetOutputPort("dishwasher.state").Eval(ctx), hand_may_touch=True,
+                          moved=f"{rack_name}_rack")
         try:
             waypoints = P.move_rack(model, q, ctx.get_time(), rack_name, out, goal)
         except P.CannotExecute as e:  # left where it is; a placement there says if it matters
@@ -223,7 +226,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
     d = parts.diagram
     ctx = simulator.get_mutable_context()
     ctrl_ctx = parts.controller.GetMyMutableContextFromRoot(ctx)
-    model = motions.arm_model()
+    cell = Workcell()
     report = EpisodeReport()
     attempts: dict[tuple, int] = {}  # perceived dish or toggle -> failed tries so far
     masks: list[DishMask] = []
@@ -256,6 +259,8 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
             o for o in perceived.observation.dishes if o.ref == int(a.target))
         q = d.GetOutputPort("panda.position_measured").Eval(ctx)
         dw = np.array(d.GetOutputPort("dishwasher.state").Eval(ctx), float)
+        part = None if a.kind != "toggle" else ("door" if a.target == "door" else f"{a.target}_rack")
+        model = cell.bind(dw, hand_may_touch=a.kind == "toggle", moved=part)
         try:
             name, waypoints = plan_action(model, a, perceived, q, dw, ctx.get_time(), attempts.get(key, 0))
         except P.CannotExecute as e:
@@ -280,7 +285,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         if a.kind == "toggle" and not has_ground_truth(parts.station):
             _record_toggle(parts, ctx, perceived, a)
         elif a.kind == "toggle" and a.target in layout.RACKS:
-            name = _finish_slide(parts, simulator, model, a.target, name, settle_s)
+            name = _finish_slide(parts, simulator, cell, a.target, name, settle_s)
         step = StepReport(t, str(a), name, ctx.get_time())
         # The check, from what is measured.
         if a.kind == "toggle":
@@ -320,6 +325,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         report.where = {d.name: where_is(truth[d.name].translation()) for d in station_dishes(parts.station)}
     report.sim_time_s = ctx.get_time()
     report.wall_s = time.monotonic() - wall0
+    report.door_closed = float(d.GetOutputPort("dishwasher.state").Eval(ctx)[0]) < DOOR_TOLERANCE_RAD
     return report
 
 

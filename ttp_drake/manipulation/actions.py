@@ -42,7 +42,7 @@ def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q
         if action.target == "door":
             if door < 0.5 * layout.DISHWASHER.door_open_rad:
                 return "open door", P.open_door(model, q_now, t0_s)
-            return "close door", P.close_door(model, q_now, t0_s)
+            return "close door", P.close_door(model, q_now, t0_s, door)
         out = {"top": top, "bottom": bottom}[action.target]
         goal = 0.0 if out > 0.5 * layout.rack(action.target).travel_m else P.RACK_PULL_M
         verb = "push in" if goal == 0.0 else "pull out"
@@ -55,11 +55,8 @@ def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q
         raise P.CannotExecute(f"no reachable, collision-free pinch of the {od.category} at "
                               f"{np.round(od.pose_W[:3], 3).tolist()}")
     why: list[str] = []
-    # On edge, the hand ends on the dish's -y side (pointing +y) or its +y side: near the arm's
-    # base one of them is out of reach.
-    sides = (1.0, -1.0) if od.category in layout.STAND_ON_EDGE else (1.0,)
     for g in cands:
-        for side in sides:
+        for side, roll in P.place_variants(od.category):
             try:
                 if action.kind == "sink":
                     return (f"{od.category} to the sink",
@@ -67,7 +64,8 @@ def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q
                 cand = layout.candidates(action.rack, od.category)[action.candidate]
                 target = rack_target_W(action.rack, cand, {"top": top, "bottom": bottom}[action.rack])
                 return (f"{od.category} to the {action.rack} rack",
-                        P.pick_and_place(model, q_now, t0_s, g, od.category, od.pose_W, target, side=side))
+                        P.pick_and_place(model, q_now, t0_s, g, od.category, od.pose_W, target,
+                                         side=side, roll_rad=roll))
             except P.CannotExecute as e:
                 if str(e) not in why:
                     why.append(str(e))

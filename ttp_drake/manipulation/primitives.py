@@ -19,7 +19,7 @@ from pydrake.math import RigidTransform, RotationMatrix
 from ttp_drake.manipulation.clearance import holding_clear
 from ttp_drake.manipulation.grasps import Grasp, yaw_of
 from ttp_drake.scene import motions, panda
-from ttp_drake.scene.dishwasher import HANDLE_BAR_M, HANDLE_GAP_M, RACK_HANDLE_GAP_M, RACK_WIRE_M
+from ttp_drake.scene.dishwasher import DOOR_HANDLE_GAP_M, HANDLE_BAR_M, RACK_HANDLE_GAP_M, RACK_WIRE_M
 from ttp_drake.task import layout
 
 W = motions.Waypoint
@@ -56,14 +56,43 @@ def _move_s(q_a, q_b, speed_rad_s: float = 1.0, min_s: float = 0.6) -> float:
     return max(min_s, float(np.max(np.abs(np.asarray(q_b) - np.asarray(q_a)))) / speed_rad_s)
 
 
+def _free_move(model, plan: list[motions.Waypoint], q_goal, width_m: float, speed_rad_s: float = 1.0,
+               min_s: float = 0.6, what: str = "free move") -> None:
+    """Append a rest-to-rest joint move from the plan's last posture to `q_goal`: straight in
+    joint space when that keeps the arm clear of the kitchen (`model.edge_clear`), else through
+    the home posture (in front of the arm, above everything)."""
+    q_a, q_goal = np.asarray(plan[-1].q, float), np.asarray(q_goal, float)
+    vias = [q_goal]
+    if model.edge_clear is not None and not model.edge_clear(q_a, q_goal):
+        home = np.asarray(panda.HOME_Q)
+        if not (model.edge_clear(q_a, home) and model.edge_clear(home, q_goal)):
+            raise CannotExecute(f"{what}: no collision-free joint move (straight or through home)")
+        vias = [home, q_goal]
+    t = plan[-1].t_s
+    for q in vias:
+        t += _move_s(plan[-1].q, q, speed_rad_s, min_s)
+        plan.append(W(t, q, width_m))
+
+
 def _X_WO(pose_W) -> RigidTransform:
     """A perceived dish's frame: its position and yaw (the perceived tilt of a resting dish is
     noise)."""
     return RigidTransform(RotationMatrix.MakeZRotation(yaw_of(pose_W)), np.asarray(pose_W[:3], float))
 
 
-def place_X_WO(category_name: str, pose_W, X_WG: RigidTransform, target_W, side: float = 1.0
-               ) -> RigidTransform:
+def place_variants(category_name: str) -> list[tuple[float, float]]:
+    """(side, roll) of each way `place_X_WO` may stand a dish in a rack, the plain one first.
+    On edge, the hand ends on the dish's -y side (pointing +y) or its +y side; a round plate
+    may also be turned in its own plane (the pinch then not at its top but 45 degrees round
+    the rim): beside the arm's base only some of these are within its reach."""
+    if category_name not in layout.STAND_ON_EDGE:
+        return [(1.0, 0.0)]
+    rolls = (0.0, math.pi / 4, -math.pi / 4) if category_name in layout.IN_TINES else (0.0,)
+    return [(side, roll) for roll in rolls for side in (1.0, -1.0)]
+
+
+def place_X_WO(category_name: str, pose_W, X_WG: RigidTransform, target_W, side: float = 1.0,
+               roll_rad: float = 0.0) -> RigidTransform:
     """Where the dish held by the pinch `X_WG` is set down at the candidate pose `target_W`.
 
     Upright: a round dish keeps its yaw; a cup turns to the nearer of the two yaws whose
@@ -72,7 +101,8 @@ def place_X_WO(category_name: str, pose_W, X_WG: RigidTransform, target_W, side:
     -90 degrees about x, so the pinched rim (or wall) ends at the top and the dish's face
     normal along y, as the candidate stands (a tray must be pinched on a short wall for its
     long side to stand up). `side` +1 turns the pinch to +y: the hand ends on the dish's -y
-    side, pointing +y, which the arm reaches over the racks' tine zones (on their +y side)."""
+    side, pointing +y, which the arm reaches over the racks' tine zones (on their +y side).
+    `roll_rad` turns an on-edge dish in its own plane about its centre."""
     X_WO = _X_WO(pose_W)
     p_t = np.asarray(target_W[:3], float)
     if category_name not in layout.STAND_ON_EDGE:
@@ -86,7 +116,8 @@ def place_X_WO(category_name: str, pose_W, X_WG: RigidTransform, target_W, side:
         if abs(n_O[1]) < abs(n_O[0]):
             raise CannotExecute("a tray stands on edge with its long side up: pinch a short wall")
     beta = side * math.pi / 2 - math.atan2(n[1], n[0])
-    M = RotationMatrix.MakeXRotation(side * math.pi / 2) @ RotationMatrix.MakeZRotation(beta)
+    M = RotationMatrix.MakeYRotation(roll_rad) @ RotationMatrix.MakeXRotation(side * math.pi / 2) \
+        @ RotationMatrix.MakeZRotation(beta)
     return RigidTransform(M @ X_WO.rotation(), p_t)
 
 
@@ -98,12 +129,10 @@ def _pick(model, q_start, t0_s: float, grasp: Grasp, X_lift: RigidTransform) -> 
     move from a folded pose, after a rack or the door, can sweep the hand through the
     dishes), straight down, pinch, straight up to X_lift."""
     plan = [W(t0_s, np.asarray(q_start, float), OPEN_M)]
-    t = t0_s
     if float(np.max(np.abs(grasp.q_pre - np.asarray(q_start)))) > FAR_RAD:
-        t += _move_s(q_start, panda.HOME_Q)
-        plan.append(W(t, np.asarray(panda.HOME_Q), OPEN_M))
-    t += _move_s(plan[-1].q, grasp.q_pre)
-    plan.append(W(t, grasp.q_pre, OPEN_M))
+        _free_move(model, plan, panda.HOME_Q, OPEN_M, what="to the home posture")
+    _free_move(model, plan, grasp.q_pre, OPEN_M, what="to the pre-grasp")
+    t = plan[-1].t_s
     plan += _line(model, grasp.X_WPre, grasp.X_WG, grasp.q_pre, t, t + 1.0, OPEN_M, "grasp descent")
     t += 1.0
     plan += [W(t + 0.6, plan[-1].q, 0.0), W(t + 1.0, plan[-1].q, 0.0)]  # pinch, settle
@@ -112,13 +141,13 @@ def _pick(model, q_start, t0_s: float, grasp: Grasp, X_lift: RigidTransform) -> 
 
 
 def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str, pose_W,
-                   target_W, release_above_m: float = PLACE_DROP_M, side: float = 1.0
-                   ) -> list[motions.Waypoint]:
+                   target_W, release_above_m: float = PLACE_DROP_M, side: float = 1.0,
+                   roll_rad: float = 0.0) -> list[motions.Waypoint]:
     """Approach over the grasp, descend, pinch, lift straight up, carry (turning the dish as
     `place_X_WO` says) over the target, descend to `release_above_m` above it, open, back off
     along the hand's axis."""
     X_OG = _X_WO(pose_W).inverse() @ grasp.X_WG
-    X_WO_t = place_X_WO(category_name, pose_W, grasp.X_WG, target_W, side)
+    X_WO_t = place_X_WO(category_name, pose_W, grasp.X_WG, target_W, side, roll_rad)
     X_place = RigidTransform(X_WO_t.rotation(), X_WO_t.translation() + [0, 0, release_above_m]) @ X_OG
     above_m = CARRY_CLEARANCE_M + 0.1
     lift_z = max(grasp.X_WG.translation()[2], X_place.translation()[2]) + above_m
@@ -128,8 +157,8 @@ def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str
     plan = _pick(model, q_start, t0_s, grasp, X_lift)
     t = plan[-1].t_s
     q_above = _ik(model, X_above, plan[-1].q, "over the target")
-    t += _move_s(plan[-1].q, q_above, 0.8, 1.5)
-    plan.append(W(t, q_above, 0.0))
+    _free_move(model, plan, q_above, 0.0, 0.8, 1.5, "carrying over the target")
+    t = plan[-1].t_s
     for X_a, X_b in zip(approach, approach[1:]):
         plan += _line(model, X_a, X_b, plan[-1].q, t, t + 1.2, 0.0, "placing")
         t += 1.2
@@ -184,8 +213,9 @@ def pick_and_drop_in_sink(model, q_start, t0_s: float, grasp: Grasp, category_na
     plan = _pick(model, q_start, t0_s, grasp, X_lift)
     t = plan[-1].t_s
     q_drop = _ik(model, X_drop, plan[-1].q, "over the sink")
-    t += _move_s(plan[-1].q, q_drop, 0.8, 1.0)
-    plan += [W(t, q_drop, 0.0), W(t + 0.5, q_drop, OPEN_M), W(t + 1.0, q_drop, OPEN_M)]
+    _free_move(model, plan, q_drop, 0.0, 0.8, 1.0, "carrying over the sink")
+    t = plan[-1].t_s
+    plan += [W(t + 0.5, q_drop, OPEN_M), W(t + 1.0, q_drop, OPEN_M)]
     return plan
 
 
@@ -225,7 +255,6 @@ def move_rack(model, q_start, t0_s: float, rack_name: str, out_now_m: float, out
     approach = R.matrix()[:, 2]
     X_goal = RigidTransform(R, grip - [out_goal_m - out_now_m - (0.0 if pulling else 0.01), 0, 0])
     width = BAR_OPEN_M if pulling else 0.0
-    t = t0_s
     # Seeded from the home posture, not from wherever the arm is: from there the whole slide
     # stays on one branch of the arm's IK (near the base, other branches run out of reach).
     # A handle close to the base (a rack already part out) leaves less room to come in from.
@@ -237,8 +266,9 @@ def move_rack(model, q_start, t0_s: float, rack_name: str, out_now_m: float, out
         except CannotExecute:
             if reach_m == HANDLE_REACHES_M[-1]:
                 raise
-    t += _move_s(q_start, qa)
-    plan = [W(t0_s, np.asarray(q_start, float), width), W(t, qa, width)]
+    plan = [W(t0_s, np.asarray(q_start, float), width)]
+    _free_move(model, plan, qa, width, what=f"to the {rack_name} rack handle")
+    t = plan[-1].t_s
     plan += _line(model, X_pre, X_grip, qa, t, t + 0.8, width, "to the handle")
     t += 0.8
     if pulling:
@@ -274,27 +304,36 @@ def X_WDoor(theta_rad: float) -> RigidTransform:
 
 
 DOOR_PULL_RAD = 0.3  # pulled by the handle this far open, then pushed down from above
+BAR_GRIP_M = 0.008  # the TCP this far past the handle bar's axis: the bar between the pads
 
 
-def _door_handle_X_DG() -> RigidTransform:
-    """The hand pinching the door's handle bar, in the door's hinge frame."""
+def _door_bar_D() -> np.ndarray:
+    """The handle bar's axis (its middle) in the door's hinge frame: along the top edge."""
     d = layout.DISHWASHER
-    p_D_bar = np.array([-d.door_thickness_m - HANDLE_GAP_M, 0, d.door_length_m - 0.06])
-    return X_WDoor(0).inverse() @ RigidTransform(R_WG_FORWARD_BAR, (X_WDoor(0) @ p_D_bar) + [0.015, 0, 0])
+    return np.array([-d.door_thickness_m / 2, 0.0, d.door_length_m + DOOR_HANDLE_GAP_M])
 
 
 def door_handle_pose(theta_rad: float) -> RigidTransform:
-    """The hand pinching the door's handle with the door `theta_rad` open."""
-    return X_WDoor(theta_rad) @ _door_handle_X_DG()
+    """The hand pinching the handle bar from above the closed door (fingers closing across the
+    bar), as the bar moves with the door `theta_rad` open: the grip that pulls it open."""
+    R_DG = motions.R_WG_DOWN_X  # the hinge frame is the world's at theta = 0
+    return X_WDoor(theta_rad) @ RigidTransform(R_DG, _door_bar_D() + [0, 0, -BAR_GRIP_M])
+
+
+def door_lift_pose(theta_rad: float) -> RigidTransform:
+    """The hand pinching the handle bar from above the open door (the bar then lies at the
+    door's free end), as the bar moves with the door `theta_rad` open: the grip that lifts it."""
+    # Approach -x_D (down when the door lies open), fingers closing along z_D (across the bar).
+    R_DG = RotationMatrix(np.array([[0, 0, -1.0], [-1.0, 0, 0], [0, 1.0, 0]]))
+    return X_WDoor(theta_rad) @ RigidTransform(R_DG, _door_bar_D() + [-BAR_GRIP_M, 0, 0])
 
 
 def open_door(model, q_start, t0_s: float, pull_rad: float = DOOR_PULL_RAD) -> list[motions.Waypoint]:
-    """Pinch the door's handle bar and pull the door `pull_rad` open along its arc, let go,
-    reach over its top edge and push its inner face down along the arc until the hinge's
-    limit stops it (lying flat)."""
+    """Pinch the handle bar on the door's top edge from above and pull the door `pull_rad` open
+    along its arc, let go, reach over its top edge and push its inner face down along the arc
+    until the hinge's limit stops it (lying flat)."""
     d = layout.DISHWASHER
-    R_fwd, R_down = R_WG_FORWARD_BAR, motions.R_WG_DOWN_X
-    X_DG = _door_handle_X_DG()
+    R_down = motions.R_WG_DOWN_X
 
     def on_inner_face(theta, s_m=0.45, depth_m=0.01):  # the TCP, fingertips on the face
         u = np.array([-np.sin(theta), 0, np.cos(theta)])
@@ -302,34 +341,35 @@ def open_door(model, q_start, t0_s: float, pull_rad: float = DOOR_PULL_RAD) -> l
         tip = np.array([d.front_x_m, 0, d.hinge_z_m]) + s_m * u - depth_m * n
         return RigidTransform(R_down, tip + [0, 0, 0.01])
 
-    X_grip = X_WDoor(0) @ X_DG
+    X_grip = door_handle_pose(0.0)
+    X_pre = RigidTransform(X_grip.rotation(), X_grip.translation() + [0, 0, 0.10])
     # From the home posture, as for the racks: the door's arc then stays on one IK branch.
-    qa = _ik(model, RigidTransform(R_fwd, X_grip.translation() - [0.10, 0, 0]), panda.HOME_Q, "door handle")
-    qb = _ik(model, X_grip, qa, "door handle")
-    t = t0_s + _move_s(q_start, qa)
-    plan = [W(t0_s, np.asarray(q_start, float), OPEN_M), W(t, qa, BAR_OPEN_M),
-            W(t + 1.0, qb, BAR_OPEN_M), W(t + 1.8, qb, 0.0), W(t + 2.3, qb, 0.0)]
-    t += 2.3
-    q = qb
+    qa = _ik(model, X_pre, panda.HOME_Q, "door handle")
+    plan = [W(t0_s, np.asarray(q_start, float), OPEN_M)]
+    _free_move(model, plan, qa, BAR_OPEN_M, what="to the door handle")
+    t = plan[-1].t_s
+    plan += _line(model, X_pre, X_grip, qa, t, t + 1.0, BAR_OPEN_M, "onto the door handle")
+    t += 1.0
+    plan += [W(t + 0.8, plan[-1].q, 0.0), W(t + 1.3, plan[-1].q, 0.0)]
+    t += 1.3
+    q = plan[-1].q
     for i in range(1, 9):  # the grasp rides the door's rotation
-        q = _ik(model, X_WDoor(pull_rad * i / 8) @ X_DG, q, "pulling the door")
+        q = _ik(model, door_handle_pose(pull_rad * i / 8), q, "pulling the door")
         plan.append(W(t + 2.0 * motions.smooth_time(i / 8), q, 0.0, smooth=False))
     t += 2.5
-    X_rel = X_WDoor(pull_rad) @ X_DG
+    X_rel = door_handle_pose(pull_rad)
     plan.append(W(t, q, BAR_OPEN_M))  # let go
     top_edge = X_WDoor(pull_rad) @ np.array([0, 0, d.door_length_m])
-    X_back = RigidTransform(R_fwd, X_rel.translation() - [0.06, 0, 0])
-    X_up = RigidTransform(R_fwd, [X_back.translation()[0], 0, top_edge[2] + 0.12])
+    X_up = RigidTransform(X_rel.rotation(), X_rel.translation() + [0, 0, 0.10])
     X_touch = on_inner_face(pull_rad, depth_m=0.0)
-    X_above = RigidTransform(R_down, [X_touch.translation()[0], 0, X_up.translation()[2]])
-    plan += _line(model, X_rel, X_back, q, t, t + 0.7, BAR_OPEN_M, "off the handle")
-    plan += _line(model, X_back, X_up, plan[-1].q, t + 0.7, t + 1.7, BAR_OPEN_M, "over the door")
-    q_turn = _ik(model, RigidTransform(R_down, X_up.translation()), plan[-1].q, "over the door")
-    plan.append(W(t + 2.7, q_turn, 0.0))
-    plan += _line(model, RigidTransform(R_down, X_up.translation()), X_above, q_turn, t + 2.7, t + 3.7,
-                  0.0, "over the door")
-    plan += _line(model, X_above, X_touch, plan[-1].q, t + 3.7, t + 4.7, 0.0, "onto the door")
-    q, t = plan[-1].q, t + 4.7
+    X_above = RigidTransform(R_down, [X_touch.translation()[0], 0, top_edge[2] + 0.14])
+    plan += _line(model, X_rel, X_up, q, t, t + 0.8, BAR_OPEN_M, "off the handle")
+    q_above = _ik(model, X_above, plan[-1].q, "over the door")
+    plan.append(W(t + 0.8, plan[-1].q, 0.0))
+    _free_move(model, plan, q_above, 0.0, what="over the door")
+    t = plan[-1].t_s
+    plan += _line(model, X_above, X_touch, plan[-1].q, t, t + 1.0, 0.0, "onto the door")
+    q, t = plan[-1].q, t + 1.0
     for i in range(1, 17):  # push along the arc, down to flat
         q = _ik(model, on_inner_face(pull_rad + (1.5 - pull_rad) * i / 16), q, "pushing the door")
         plan.append(W(t + 3.0 * motions.smooth_time(i / 16), q, 0.0, smooth=False))
@@ -340,8 +380,99 @@ def open_door(model, q_start, t0_s: float, pull_rad: float = DOOR_PULL_RAD) -> l
     return plan
 
 
-def close_door(model, q_start, t0_s: float) -> list[motions.Waypoint]:
-    """Not reachable with this layout: the open door's free edge lies 6 cm above the floor,
-    2 cm in front of the robot's pedestal, and the handle faces the floor."""
-    raise CannotExecute("closing the door: its free edge, lying flat 0.14 m from the robot's "
-                        "base and 6 cm above the floor, is out of the arm's reach in this layout")
+DOOR_RELEASE_RAD = 0.80  # the handle grip lifts the door up to here (past it the wrist runs
+# out of range); the front of the hand pushes the rest
+DOOR_PUSH_Z_M = 0.45  # height of the hand's push on the door's outer face
+DOOR_PUSH_Y_M = -0.15  # on the arm's side of the middle
+DOOR_SHUT_PAST_M = 0.012  # the push ends this far past the shut door's face: the limit holds it
+
+
+def door_push_path(flip: bool = False) -> list[RigidTransform]:
+    """The hand pointing down, in front of the door's outer face, pushing along +x (the front
+    of its palm and fingers on the face) from where the face is at DOOR_RELEASE_RAD to just
+    past shut; `flip`: the hand turned half a turn about its axis (the wrist's other end)."""
+    d = layout.DISHWASHER
+    # Fingers closing along y: the hand's 5 cm side leads along +x.
+    R = motions.R_WG_DOWN_Y @ RotationMatrix.MakeZRotation(math.pi if flip else 0.0)
+    half_m = 0.03  # from the TCP to the hand's leading face
+    s = (DOOR_PUSH_Z_M - d.hinge_z_m) / math.cos(DOOR_RELEASE_RAD)
+    x_face = d.front_x_m - s * math.sin(DOOR_RELEASE_RAD) - d.door_thickness_m
+    x_shut = d.front_x_m - d.door_thickness_m + DOOR_SHUT_PAST_M
+    return [RigidTransform(R, [x - half_m, DOOR_PUSH_Y_M, DOOR_PUSH_Z_M])
+            for x in (x_face - 0.08, x_face - 0.005, x_shut)]
+
+
+def _ride_door(model, q, t: float, pose, theta_a: float, theta_b: float, n: int, what: str
+               ) -> list[motions.Waypoint]:
+    """The grip `pose(theta)` riding the door's rotation from theta_a to theta_b, slowly (the
+    bar is held by friction), on one IK branch."""
+    out = []
+    for i in range(1, n + 1):
+        th = theta_a + (theta_b - theta_a) * i / n
+        q_prev, q = q, _ik(model, pose(th), q, what)
+        if float(np.max(np.abs(q - q_prev))) > motions.MAX_PATH_STEP_RAD:
+            raise CannotExecute(f"{what}: the arm would leave its IK branch on the arc")
+        out.append(W(t + 5.0 * abs(theta_b - theta_a) * motions.smooth_time(i / n), q, 0.0, smooth=False))
+    return out
+
+
+def close_door(model, q_start, t0_s: float, theta_now_rad: float = layout.DISHWASHER.door_open_rad
+               ) -> list[motions.Waypoint]:
+    """Pinch the handle bar (at the open door's free end) from above and lift the door along its
+    arc to DOOR_RELEASE_RAD, let go and go up over its top edge; then down in front of it and
+    push its outer face shut with the front of the hand, just past shut (the hinge's limit
+    stops it), and back off. (The descent in front of the leaning door brushes it: the reach
+    audit says so; the push shuts it all the same.)"""
+    theta0, n = float(theta_now_rad), 16
+    X_grip = door_lift_pose(theta0)
+    approach = X_grip.rotation().matrix()[:, 2]
+    X_pre = RigidTransform(X_grip.rotation(), X_grip.translation() - 0.10 * approach)
+    q_pre = _ik(model, X_pre, panda.HOME_Q, "closing the door: its handle")
+    plan = [W(t0_s, np.asarray(q_start, float), OPEN_M)]
+    _free_move(model, plan, q_pre, BAR_OPEN_M, what="to the door handle")
+    t = plan[-1].t_s
+    plan += _line(model, X_pre, X_grip, q_pre, t, t + 1.0, BAR_OPEN_M, "onto the door handle")
+    t += 1.0
+    plan += [W(t + 0.8, plan[-1].q, 0.0), W(t + 1.3, plan[-1].q, 0.0)]  # pinch the bar
+    t += 1.3
+    q = plan[-1].q
+    plan += _ride_door(model, q, t, door_lift_pose, theta0, DOOR_RELEASE_RAD, n, "lifting the door")
+    t, q = plan[-1].t_s, plan[-1].q
+    plan.append(W(t + 0.5, q, BAR_OPEN_M))  # let go
+    t += 0.5
+    X_rel = door_lift_pose(DOOR_RELEASE_RAD)
+    back = X_rel.rotation().matrix()[:, 2]
+    # Off the bar and up over the door's top edge, then down in front of it.
+    X_back = RigidTransform(X_rel.rotation(), X_rel.translation() - 0.04 * back)
+    plan += _line(model, X_rel, X_back, q, t, t + 0.8, BAR_OPEN_M, "off the handle")
+    t += 0.8
+    X_over = RigidTransform(X_back.rotation(), X_back.translation() + [0, 0, 0.14])
+    plan += _line(model, X_back, X_over, plan[-1].q, t, t + 0.8, BAR_OPEN_M, "over the door")
+    why = ""
+    for flip in (False, True):
+        try:
+            return plan + _push_door_shut(model, plan[-1], X_over, door_push_path(flip))
+        except CannotExecute as e:
+            why = str(e)
+    raise CannotExecute(why)
+
+
+def _push_door_shut(model, start: motions.Waypoint, X_over: RigidTransform, push: list[RigidTransform]
+                    ) -> list[motions.Waypoint]:
+    """From above the door's top edge: in front of it, down, and the push along +x."""
+    X_high = RigidTransform(push[0].rotation(), [*push[0].translation()[:2], X_over.translation()[2]])
+    # Low first, then high from there: the descent between them stays on one IK branch.
+    q_low = _ik(model, push[0], panda.HOME_Q, "in front of the door")
+    q_high = _ik(model, X_high, q_low, "in front of the door")
+    plan = [start, W(start.t_s + 0.3, start.q, 0.0)]  # close the fingers
+    _free_move(model, plan, q_high, 0.0, what="in front of the door")
+    t = plan[-1].t_s
+    plan += _line(model, X_high, push[0], q_high, t, t + 1.0, 0.0, "down in front of the door")
+    t += 1.0
+    plan += _line(model, push[0], push[1], plan[-1].q, t, t + 0.6, 0.0, "onto the door")
+    t += 0.6
+    plan += _line(model, push[1], push[2], plan[-1].q, t, t + 3.0, 0.0, "pushing the door shut")
+    t += 3.0
+    X_away = RigidTransform(push[2].rotation(), push[2].translation() - [0.10, 0, 0])
+    plan += _line(model, push[2], X_away, plan[-1].q, t + 0.2, t + 1.0, 0.0, "off the door")
+    return plan[1:]

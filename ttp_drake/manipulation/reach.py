@@ -1,8 +1,9 @@
 """The reach audit: can the arm serve every place of the workcell with a collision-free posture?
 
 For each set of hand poses the episode needs (counter spawn cells, each rack's placement
-candidates per category, the door's handle over the part of its swing the arm pulls, the rack
-handles over their travel, the sink drop), the fraction for which the arm has an IK solution
+candidates per category, the door's handle over the part of its swing the arm pulls and over
+its lift when closing, the push that shuts it, the rack handles over their travel, the sink
+drop), the fraction for which the arm has an IK solution
 (`scene.motions.solve_ik`, tried from several seeds) whose links and hand keep clear of the
 kitchen and the dishwasher, as a `SceneGraphCollisionChecker` on a plant holding exactly the
 station's furniture says, with the dishwasher's joints where the episode has them then.
@@ -27,6 +28,7 @@ from ttp_drake.task import layout
 from ttp_drake.task.categories import CATEGORY_NAMES, category
 
 ENV_PADDING_M = 0.005  # links and hand keep this far from the furniture
+EDGE_STEP_RAD = 0.05
 COUNTER_PROBES = ("cup", "big_plate")  # the shortest rim and the widest dish
 
 
@@ -64,33 +66,91 @@ class Workcell:
         plant.Finalize()
         self._plant, self._arm, self._hand = plant, arm, hand
         diagram = b.Build()
-        self.checker = SceneGraphCollisionChecker(
-            model=diagram, robot_model_instances=[arm, hand], edge_step_size=0.05,
-            env_collision_padding=ENV_PADDING_M, self_collision_padding=0.0)
-        # As in the station: nothing inside the robot collides (its capsules overlap at the
-        # joints), and the arm's base stands on the pedestal.
         robot = [plant.get_body(i) for inst in (arm, hand) for i in plant.GetBodyIndices(inst)]
-        for i, a in enumerate(robot):
-            for b_ in robot[i + 1:]:
-                self.checker.SetCollisionFilteredBetween(a, b_, True)
         kitchen = plant.GetBodyByName("kitchen")
-        for name in ("panda_link0", "panda_link1"):
-            self.checker.SetCollisionFilteredBetween(plant.GetBodyByName(name, arm), kitchen, True)
+        hand_bodies = [plant.get_body(i) for i in plant.GetBodyIndices(hand)]
+        moving = [plant.GetBodyByName(n, self._dw) for n in ("door", "top_rack", "bottom_rack")]
+
+        def checker(hand_may_touch: bool, moved: str | None = None):
+            c = SceneGraphCollisionChecker(
+                model=diagram, robot_model_instances=[arm, hand], edge_step_size=0.05,
+                env_collision_padding=ENV_PADDING_M, self_collision_padding=0.0)
+            # As in the station: nothing inside the robot collides (its capsules overlap at
+            # the joints), and the arm's base stands on the pedestal.
+            for i, a in enumerate(robot):
+                for b_ in robot[i + 1:]:
+                    c.SetCollisionFilteredBetween(a, b_, True)
+            for name in ("panda_link0", "panda_link1"):
+                c.SetCollisionFilteredBetween(plant.GetBodyByName(name, arm), kitchen, True)
+            if hand_may_touch:  # the door and rack primitives grip handles and push faces
+                for h in hand_bodies:
+                    for m in moving:
+                        c.SetCollisionFilteredBetween(h, m, True)
+            if moved is not None:  # it moves with the hand: its joint in the check is stale
+                for r in robot:
+                    c.SetCollisionFilteredBetween(r, plant.GetBodyByName(moved, self._dw), True)
+            return c
+
+        self._make_checker = checker
+        self._checkers: dict[tuple, object] = {}
+        self.checker = self._get(False, None)
         self._ctx = plant.CreateDefaultContext()
 
-    def collision_free(self, q_arm, width_m: float, dishwasher_q: Sequence[float]) -> bool:
+    def _get(self, hand_may_touch: bool, moved: str | None):
+        key = (hand_may_touch, moved)
+        if key not in self._checkers:
+            self._checkers[key] = self._make_checker(*key)
+        return self._checkers[key]
+
+    def collision_free(self, q_arm, width_m: float, dishwasher_q: Sequence[float],
+                       hand_may_touch: bool = False, moved: str | None = None) -> bool:
+        c = self._get(hand_may_touch, moved)
+        return bool(c.CheckConfigCollisionFree(self._full_q(q_arm, width_m, dishwasher_q)))
+
+    def _full_q(self, q_arm, width_m: float, dishwasher_q: Sequence[float]) -> np.ndarray:
         p, ctx = self._plant, self._ctx
         p.SetPositions(ctx, self._arm, np.asarray(q_arm, float))
         p.SetPositions(ctx, self._hand, [width_m / 2, width_m / 2])
-        door, top, bottom = dishwasher_q
+        door, top, bottom = (float(v) for v in dishwasher_q[:3])
         p.GetJointByName("door_hinge", self._dw).set_angle(ctx, door)
         p.GetJointByName("top_rack_slide", self._dw).set_translation(ctx, top)
         p.GetJointByName("bottom_rack_slide", self._dw).set_translation(ctx, bottom)
-        return bool(self.checker.CheckConfigCollisionFree(p.GetPositions(ctx)))
+        return p.GetPositions(ctx).copy()
+
+    def edge_free(self, q_a, q_b, width_m: float, dishwasher_q: Sequence[float],
+                  hand_may_touch: bool = False, moved: str | None = None) -> bool:
+        """Whether the straight joint move from q_a to q_b keeps clear, checked every
+        EDGE_STEP_RAD of the largest joint's travel. A move that starts in contact (the hand
+        still at a handle it let go of) may leave it: it must be clear once it is."""
+        c = self._get(hand_may_touch, moved)
+        q_a, q_b = np.asarray(q_a, float), np.asarray(q_b, float)
+        n = max(1, int(np.ceil(np.max(np.abs(q_b - q_a)) / EDGE_STEP_RAD)))
+        left = False
+        for s in np.linspace(0.0, 1.0, n + 1):
+            free = c.CheckConfigCollisionFree(self._full_q((1 - s) * q_a + s * q_b, width_m, dishwasher_q))
+            if free:
+                left = True
+            elif left or s > 0.25:
+                return False
+        return left
+
+    def bind(self, dishwasher_q: Sequence[float], hand_may_touch: bool = False,
+             moved: str | None = None, width_m: float = P.OPEN_M) -> motions.ArmModel:
+        """The IK model, its postures and joint moves checked against the kitchen with the
+        dishwasher's joints at `dishwasher_q` (the hand `width_m` open); with `hand_may_touch`
+        the hand may touch the door and the racks (it grips their handles), the arm may not;
+        `moved` (door, top_rack, bottom_rack) is the part the primitive moves, left out."""
+        dw = tuple(float(v) for v in dishwasher_q[:3])
+        self.model.clear = lambda q: self.collision_free(q, width_m, dw, hand_may_touch, moved)
+        self.model.edge_clear = lambda a, b: self.edge_free(a, b, width_m, dw, hand_may_touch, moved)
+        self.model.rebind = lambda door_rad, moved=None: self.bind(
+            (door_rad, *dw[1:]), hand_may_touch, moved, width_m)
+        return self.model
 
     def solve(self, X_WG: RigidTransform, dishwasher_q, width_m: float = P.OPEN_M,
-              seeds: Iterable = ()) -> np.ndarray | None:
+              seeds: Iterable = (), hand_may_touch: bool = False) -> np.ndarray | None:
         """A collision-free IK solution for the hand at X_WG, or None."""
+        self.model.clear = self.model.edge_clear = self.model.rebind = None
         tried: list[np.ndarray] = []
         for seed in (*seeds, panda.HOME_Q, *motions.RESTARTS):
             try:
@@ -100,16 +160,17 @@ class Workcell:
             if any(np.allclose(q, t, atol=1e-3) for t in tried):
                 continue
             tried.append(q)
-            if self.collision_free(q, width_m, dishwasher_q):
+            if self.collision_free(q, width_m, dishwasher_q, hand_may_touch):
                 return q
         return None
 
-    def reaches(self, path: Sequence[RigidTransform], dishwasher_q, width_m: float = P.OPEN_M) -> bool:
+    def reaches(self, path: Sequence[RigidTransform], dishwasher_q, width_m: float = P.OPEN_M,
+                hand_may_touch: bool = False) -> bool:
         """Whether every pose of a short path (approach first) has a collision-free solution,
         each seeded from the one before."""
         q = None
         for X in path:
-            q = self.solve(X, dishwasher_q, width_m, () if q is None else (q,))
+            q = self.solve(X, dishwasher_q, width_m, () if q is None else (q,), hand_may_touch)
             if q is None:
                 return False
         return True
@@ -167,12 +228,11 @@ def place_paths(category_name: str, cand: layout.Candidate) -> list[list[RigidTr
     target = layout.dish_in_rack_pose_W(cand, True)
     target[0] += layout.rack(cand.rack).travel_m - P.RACK_PULL_M
     out = []
-    sides = (1.0, -1.0) if category_name in layout.STAND_ON_EDGE else (1.0,)
     for X_WG in G.pinch_poses(category_name, pose):
-        for side in sides:  # as `actions.plan_action` tries them
+        for side, roll in P.place_variants(category_name):  # as `actions.plan_action` tries them
             try:
                 X_OG = P._X_WO(pose).inverse() @ X_WG
-                X_WO_t = P.place_X_WO(category_name, pose, X_WG, target, side)
+                X_WO_t = P.place_X_WO(category_name, pose, X_WG, target, side, roll)
                 X_place = RigidTransform(X_WO_t.rotation(),
                                          X_WO_t.translation() + [0, 0, P.PLACE_DROP_M]) @ X_OG
                 out.append(P.place_approach(X_place, X_OG.inverse(), category_name,
@@ -182,9 +242,9 @@ def place_paths(category_name: str, cand: layout.Candidate) -> list[list[RigidTr
     return out
 
 
-def audit_rack(cell: Workcell, rack_name: str, category_name: str) -> ReachSet:
+def audit_rack(cell: Workcell, rack_name: str, category_name: str, stride: int = 1) -> ReachSet:
     out = ReachSet(f"{rack_name} rack: {category_name}")
-    for c in layout.candidates(rack_name, category_name):
+    for c in layout.candidates(rack_name, category_name)[::stride]:
         p = layout.dish_in_rack_pose_W(c, True)
         ok = any(cell.reaches(path, _rack_out_q(rack_name), width_m=0.0)
                  for path in place_paths(category_name, c))
@@ -202,7 +262,7 @@ def audit_rack_handle(cell: Workcell, rack_name: str, steps: int) -> ReachSet:
         ok = False
         for pulling in (True, False):  # gripping it to pull, the fingertips on it to push
             ok = any(cell.reaches(P.rack_handle_poses(rack_name, float(out_m), pulling, r)[::-1], q,
-                                  width_m=P.BAR_OPEN_M) for r in P.HANDLE_REACHES_M)
+                                  width_m=P.BAR_OPEN_M, hand_may_touch=True) for r in P.HANDLE_REACHES_M)
             if not ok:
                 break
         out.labels.append(f"{out_m:.2f} m out")
@@ -217,7 +277,27 @@ def audit_door(cell: Workcell, steps: int) -> ReachSet:
         X = P.door_handle_pose(float(theta))
         out.labels.append(f"{math.degrees(theta):.0f} deg")
         out.points_W.append(tuple(float(v) for v in X.translation()))
-        out.reached.append(cell.reaches([X], (float(theta), 0.0, 0.0), width_m=P.BAR_OPEN_M))
+        out.reached.append(cell.reaches([X], (float(theta), 0.0, 0.0), width_m=P.BAR_OPEN_M,
+                                        hand_may_touch=True))
+    return out
+
+
+def audit_door_closing(cell: Workcell, steps: int) -> ReachSet:
+    """The handle pinched from above over the lift (open to DOOR_RELEASE_RAD), then the hand's
+    push on the outer face (from the release to shut)."""
+    out = ReachSet("door handle over its lift, face over its push")
+    for theta in np.linspace(layout.DISHWASHER.door_open_rad, P.DOOR_RELEASE_RAD, steps):
+        X = P.door_lift_pose(float(theta))
+        out.labels.append(f"lift at {math.degrees(theta):.0f} deg")
+        out.points_W.append(tuple(float(v) for v in X.translation()))
+        out.reached.append(cell.reaches([X], (float(theta), 0.0, 0.0), width_m=P.BAR_OPEN_M,
+                                        hand_may_touch=True))
+    for label, i, theta in (("push start", 1, P.DOOR_RELEASE_RAD), ("push end", 2, 0.0)):
+        ok = any(cell.reaches([P.door_push_path(flip)[i]], (theta, 0.0, 0.0), width_m=0.0,
+                              hand_may_touch=True) for flip in (False, True))
+        out.labels.append(label)
+        out.points_W.append(tuple(float(v) for v in P.door_push_path()[i].translation()))
+        out.reached.append(ok)
     return out
 
 
@@ -238,16 +318,17 @@ def audit_sink(cell: Workcell) -> ReachSet:
 
 
 def audit(spacing_m: float = 0.05, swing_steps: int = 7,
-          progress: Callable[[str], None] | None = None) -> list[ReachSet]:
+          progress: Callable[[ReachSet], None] | None = None, candidate_stride: int = 1) -> list[ReachSet]:
     """Every set of the workcell; `spacing_m` is the counter grid's, `swing_steps` the number
-    of door angles and rack positions checked."""
+    of door angles and rack positions checked, `candidate_stride` 1 for every rack candidate
+    (k: every k-th)."""
     cell = Workcell()
     jobs: list[Callable[[], ReachSet]] = [lambda: audit_counter(cell, spacing_m)]
     for r in layout.RACKS:
         for cat in CATEGORY_NAMES:
             if layout.candidates(r, cat):
-                jobs.append(lambda r=r, cat=cat: audit_rack(cell, r, cat))
-    jobs += [lambda: audit_door(cell, swing_steps)]
+                jobs.append(lambda r=r, cat=cat: audit_rack(cell, r, cat, candidate_stride))
+    jobs += [lambda: audit_door(cell, swing_steps), lambda: audit_door_closing(cell, swing_steps)]
     jobs += [lambda r=r: audit_rack_handle(cell, r, swing_steps) for r in layout.RACKS]
     jobs.append(lambda: audit_sink(cell))
     out = []

@@ -21,6 +21,7 @@ HANDLE_GAP_M = 0.03  # standoff length: the bar's distance from the surface it i
 HANDLE_LEN_M = 0.16
 TINE_SPACING_M = 0.05  # between the tines of a row
 # The bottom rack's bar stands higher on its posts, within the Panda's reach when pushed in.
+DOOR_HANDLE_GAP_M = 0.04  # above the door's top edge: the fingers around it clear the tub's top
 RACK_HANDLE_GAP_M = {"top": HANDLE_GAP_M, "bottom": 0.09}
 DOOR_DAMPING = 2.0  # N m s / rad: the door stays where it is left
 RACK_DAMPING = 10.0  # N s / m
@@ -70,8 +71,10 @@ def door_parts() -> list[Part]:
     """In the hinge frame (x towards the tub when closed, z up the door)."""
     d = layout.DISHWASHER
     t, L = d.door_thickness_m, d.door_length_m
+    # The handle runs along the door's top edge, as on many dishwashers: the hand takes it from
+    # above both to pull the door open and, with the door lying open, to lift it shut.
     return [_box("panel", (t, d.width_m, L), (-t / 2, 0, L / 2))] + _handle(
-        "handle", (-t, 0, L - 0.06), "-x"
+        "handle", (-t / 2, 0, L), "+z", gap_m=DOOR_HANDLE_GAP_M
     )
 
 

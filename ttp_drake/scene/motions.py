@@ -8,6 +8,7 @@ way to move the real simulated arm through given hand poses.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,16 +46,27 @@ def facing(postures, p_W) -> list[np.ndarray]:
     return out
 
 
+MAX_PATH_STEP_RAD = 0.5  # joints between two points of a dense straight path (2 cm apart)
+
+
 class IkFailed(RuntimeError):
     pass
 
 
 @dataclass
 class ArmModel:
+    """The arm's kinematics; `clear(q)` and `edge_clear(q_a, q_b)`, when set, say whether a
+    posture and a straight joint move keep the arm clear of the kitchen (a collision checker
+    that knows where the dishwasher's joints are now, `manipulation.reach.Workcell`)."""
+
     plant: MultibodyPlant
     context: object
     arm: object
     tcp: object
+    clear: Callable[[np.ndarray], bool] | None = None
+    edge_clear: Callable[[np.ndarray, np.ndarray], bool] | None = None
+    # Checks against the door at another angle from here on (a primitive that moved it).
+    rebind: Callable[..., None] | None = None
 
 
 def arm_model() -> ArmModel:
@@ -73,7 +85,24 @@ def tcp_pose(model: ArmModel, q) -> RigidTransform:
 
 def solve_ik(model: ArmModel, X_WG: RigidTransform, q_seed, pos_tol_m: float = 1e-3,
              rot_tol_rad: float = 0.01) -> np.ndarray:
-    """Arm joint angles (7,) putting the hand TCP at X_WG, near q_seed; raises IkFailed."""
+    """Arm joint angles (7,) putting the hand TCP at X_WG, near q_seed; raises IkFailed.
+
+    The hand is the same under a half turn about its approach axis (two fingers, mirrored), so
+    X_WG turned so is the same grasp: it is tried when X_WG itself has no solution (the wrist's
+    range often allows only one of the two)."""
+    collided = False
+    for X in (X_WG, X_WG @ RigidTransform(RotationMatrix.MakeZRotation(np.pi))):
+        q, hit = _solve_ik(model, X, q_seed, pos_tol_m, rot_tol_rad)
+        if q is not None:
+            return q
+        collided = collided or hit
+    what = "collision-free IK solution" if collided else "IK solution"
+    raise IkFailed(f"no {what} for the hand at {X_WG.translation()}")
+
+
+def _solve_ik(model: ArmModel, X_WG: RigidTransform, q_seed, pos_tol_m: float, rot_tol_rad: float
+              ) -> tuple[np.ndarray | None, bool]:
+    """(solution or None, whether a solution was found but collided)."""
     plant = model.plant
     ik = InverseKinematics(plant, with_joint_limits=True)
     q_var = ik.q()
@@ -91,6 +120,7 @@ def solve_ik(model: ArmModel, X_WG: RigidTransform, q_seed, pos_tol_m: float = 1
     for i in fingers:
         prog.AddBoundingBoxConstraint(0.04, 0.04, q_var[i])
         seed[i] = 0.04
+    collided = False
     # The solver is local: if the seed fails, try again from the home pose and from a few
     # postures around it, each also turned (joint 1) to face the target (still preferring
     # joints near the seed through the cost).
@@ -100,8 +130,11 @@ def solve_ik(model: ArmModel, X_WG: RigidTransform, q_seed, pos_tol_m: float = 1
         prog.SetInitialGuess(q_var, guess)
         result = Solve(prog)
         if result.is_success():
-            return np.asarray(result.GetSolution(q_var))[arm_idx]
-    raise IkFailed(f"no IK solution for the hand at {X_WG.translation()}")
+            q = np.asarray(result.GetSolution(q_var))[arm_idx]
+            if model.clear is None or model.clear(q):
+                return q, collided
+            collided = True
+    return None, collided
 
 
 @dataclass
@@ -155,7 +188,11 @@ def straight_line(model: ArmModel, X_start: RigidTransform, X_end: RigidTransfor
     out, q = [], np.asarray(q_seed, float)
     for i in range(n + 1):
         s = i / n
+        q_prev = q
         q = solve_ik(model, RigidTransform(X_end.rotation(), p0 + s * (p1 - p0)), q)
+        if i > 0 and float(np.max(np.abs(q - q_prev))) > MAX_PATH_STEP_RAD:
+            # Another IK branch: between the two the joints would sweep the hand off the line.
+            raise IkFailed(f"the straight path leaves the arm's IK branch near {p0 + s * (p1 - p0)}")
         # Invert the smoothstep so the path is followed with the smooth time law overall.
         out.append(Waypoint(t_start + smooth_time(s) * (t_end - t_start), q, width_m,
                             smooth=False))

@@ -94,13 +94,15 @@ SINK = Box2(x_min=-0.34, x_max=0.06, y_min=-0.68, y_max=-0.30)
 SINK_DEPTH_M = 0.20
 SINK_DROP_XYZ_M = (-0.14, -0.49, 0.55)  # where a dish is let go above the sink
 
+# The tub stands on a 16 cm plinth, as real ones do: the open door lies that high, so the hand
+# can take its side edge to close it, and the bottom rack rolls out above it.
 DISHWASHER = DishwasherSpec(
-    front_x_m=0.72,  # close enough that the Panda reaches the bottom rack's handle
+    front_x_m=0.72,
     width_m=0.62,
     depth_m=0.60,
-    height_m=0.70,
-    hinge_z_m=0.05,
-    door_length_m=0.58,  # the open door ends short of the robot's pedestal
+    height_m=0.82,
+    hinge_z_m=0.16,
+    door_length_m=0.66,  # its top edge flush with the tub's top
     door_thickness_m=0.03,
     door_open_rad=math.pi / 2,
 )
@@ -110,8 +112,10 @@ _RACK_IN_X = DISHWASHER.front_x_m + 0.02 + _RACK_DEPTH / 2
 # Pulled out, a rack clears the tub entirely, so the hand can reach its back row from above.
 _RACK_TRAVEL = 0.52
 RACK_SPECS: dict[str, RackSpec] = {
-    "bottom": RackSpec("bottom", (_RACK_DEPTH, _RACK_WIDTH), 0.10, _RACK_IN_X, _RACK_TRAVEL, 0.06),
-    "top": RackSpec("top", (_RACK_DEPTH, _RACK_WIDTH), 0.40, _RACK_IN_X, _RACK_TRAVEL, 0.06),
+    # The bottom rack's floor 5 cm above the open door's inner face; 29 cm of headroom under
+    # the top rack for a big plate on edge (26 cm).
+    "bottom": RackSpec("bottom", (_RACK_DEPTH, _RACK_WIDTH), 0.21, _RACK_IN_X, _RACK_TRAVEL, 0.06),
+    "top": RackSpec("top", (_RACK_DEPTH, _RACK_WIDTH), 0.50, _RACK_IN_X, _RACK_TRAVEL, 0.06),
 }
 
 

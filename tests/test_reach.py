@@ -1,0 +1,45 @@
+"""The reach audit (`ttp-drake reach`) on a coarse grid: every place of the workcell that the
+episode needs has a collision-free posture."""
+
+import json
+
+import numpy as np
+import pytest
+
+from ttp_drake.cli import main
+from ttp_drake.manipulation import reach
+from ttp_drake.task import layout
+from ttp_drake.task.scenes import random_scene
+
+
+@pytest.mark.slow
+def test_every_set_of_the_workcell_is_reached(tmp_path):
+    out = tmp_path / "reach.json"
+    plot = tmp_path / "reach.png"
+    assert main(["reach", "--spacing", "0.25", "--steps", "3", "--stride", "5",
+                 "--json", str(out), "--plot", str(plot)]) == 0
+    sets = json.loads(out.read_text())["sets"]
+    names = {s["name"] for s in sets}
+    assert {"counter spawn cells", "sink drop", "door handle over its pull"} <= names
+    assert {f"{r} rack handle over its travel" for r in layout.RACKS} <= names
+    assert sum(n.endswith("rack: big_plate") for n in names) == 2
+    missed = {s["name"]: s["missed"] for s in sets if s["fraction"] < 1.0}
+    assert not missed, missed
+    assert plot.stat().st_size > 10_000
+
+
+def test_the_audit_sees_an_unreachable_place():
+    """A counter cell far outside the arm's reach is reported as not reached (the audit can
+    fail)."""
+    cell = reach.Workcell()
+    far = reach._counter_pose("cup", 1.6, -1.6)
+    assert not reach._any_pinch(cell, "cup", far, reach.DOOR_OPEN_Q)
+    near = reach._counter_pose("cup", *reach._PICK_XY)
+    assert reach._any_pinch(cell, "cup", near, reach.DOOR_OPEN_Q)
+
+
+def test_scenes_spawn_only_where_the_arm_reaches():
+    rng = np.random.default_rng(3)
+    for n in (6, 10, 18):
+        for d in random_scene(rng, n).dishes:
+            assert layout.spawn_reachable(d.pose_counter[0], d.pose_counter[1])
