@@ -328,6 +328,19 @@ def door_lift_pose(theta_rad: float) -> RigidTransform:
     return X_WDoor(theta_rad) @ RigidTransform(R_DG, _door_bar_D() + [-BAR_GRIP_M, 0, 0])
 
 
+def _pinch_door_bar(model, q_start, t0_s: float, X_grip: RigidTransform) -> list[motions.Waypoint]:
+    """To 10 cm back along the approach of a grip on the door's handle bar (from the home
+    posture's IK branch, on which the door's arc then stays), in, and pinch."""
+    X_pre = RigidTransform(X_grip.rotation(), X_grip.translation() - 0.10 * X_grip.rotation().matrix()[:, 2])
+    qa = _ik(model, X_pre, panda.HOME_Q, "door handle")
+    plan = [W(t0_s, np.asarray(q_start, float), OPEN_M)]
+    _free_move(model, plan, qa, BAR_OPEN_M, what="to the door handle")
+    t = plan[-1].t_s
+    plan += _line(model, X_pre, X_grip, qa, t, t + 1.0, BAR_OPEN_M, "onto the door handle")
+    t += 1.0
+    return plan + [W(t + 0.8, plan[-1].q, 0.0), W(t + 1.3, plan[-1].q, 0.0)]
+
+
 def open_door(model, q_start, t0_s: float, pull_rad: float = DOOR_PULL_RAD) -> list[motions.Waypoint]:
     """Pinch the handle bar on the door's top edge from above and pull the door `pull_rad` open
     along its arc, let go, reach over its top edge and push its inner face down along the arc
@@ -341,17 +354,8 @@ def open_door(model, q_start, t0_s: float, pull_rad: float = DOOR_PULL_RAD) -> l
         tip = np.array([d.front_x_m, 0, d.hinge_z_m]) + s_m * u - depth_m * n
         return RigidTransform(R_down, tip + [0, 0, 0.01])
 
-    X_grip = door_handle_pose(0.0)
-    X_pre = RigidTransform(X_grip.rotation(), X_grip.translation() + [0, 0, 0.10])
-    # From the home posture, as for the racks: the door's arc then stays on one IK branch.
-    qa = _ik(model, X_pre, panda.HOME_Q, "door handle")
-    plan = [W(t0_s, np.asarray(q_start, float), OPEN_M)]
-    _free_move(model, plan, qa, BAR_OPEN_M, what="to the door handle")
+    plan = _pinch_door_bar(model, q_start, t0_s, door_handle_pose(0.0))
     t = plan[-1].t_s
-    plan += _line(model, X_pre, X_grip, qa, t, t + 1.0, BAR_OPEN_M, "onto the door handle")
-    t += 1.0
-    plan += [W(t + 0.8, plan[-1].q, 0.0), W(t + 1.3, plan[-1].q, 0.0)]
-    t += 1.3
     q = plan[-1].q
     for i in range(1, 9):  # the grasp rides the door's rotation
         q = _ik(model, door_handle_pose(pull_rad * i / 8), q, "pulling the door")
@@ -424,17 +428,8 @@ def close_door(model, q_start, t0_s: float, theta_now_rad: float = layout.DISHWA
     stops it), and back off. (The descent in front of the leaning door brushes it: the reach
     audit says so; the push shuts it all the same.)"""
     theta0, n = float(theta_now_rad), 16
-    X_grip = door_lift_pose(theta0)
-    approach = X_grip.rotation().matrix()[:, 2]
-    X_pre = RigidTransform(X_grip.rotation(), X_grip.translation() - 0.10 * approach)
-    q_pre = _ik(model, X_pre, panda.HOME_Q, "closing the door: its handle")
-    plan = [W(t0_s, np.asarray(q_start, float), OPEN_M)]
-    _free_move(model, plan, q_pre, BAR_OPEN_M, what="to the door handle")
+    plan = _pinch_door_bar(model, q_start, t0_s, door_lift_pose(theta0))
     t = plan[-1].t_s
-    plan += _line(model, X_pre, X_grip, q_pre, t, t + 1.0, BAR_OPEN_M, "onto the door handle")
-    t += 1.0
-    plan += [W(t + 0.8, plan[-1].q, 0.0), W(t + 1.3, plan[-1].q, 0.0)]  # pinch the bar
-    t += 1.3
     q = plan[-1].q
     plan += _ride_door(model, q, t, door_lift_pose, theta0, DOOR_RELEASE_RAD, n, "lifting the door")
     t, q = plan[-1].t_s, plan[-1].q
