@@ -3,6 +3,7 @@ interface, the hand's collision checks and the selector, on clouds sampled from 
 models' own geometry (every face of their boxes and cylinders, voxel downsampled as fusion
 does), and a sweep over the poses the scene generator makes."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -201,6 +202,32 @@ def test_points_in_the_hand_and_on_its_way_in():
     assert H.points_in_hand(X, np.array([above]), approach_m=PRE_GRASP_M).tolist() == [True]
 
 
+def test_clear_at_offsets_is_the_hand_moved_along_its_approach():
+    rng = np.random.default_rng(3)
+    X = RigidTransform(RotationMatrix(A.approach_frame(np.array([1.0, 0.2, -0.3]))), [0.3, 0.5, 0.6])
+    pts = X @ (rng.uniform([-0.05, -0.12, -0.3], [0.05, 0.12, 0.06], (3000, 3)).T)
+    pts = pts.T
+    on_dish = np.ones(len(pts), dtype=bool)  # only the hand's own boxes count then
+    offsets = np.array([0.015, 0.006, 0.0, -0.009])
+    cfg = GS.SelectorConfig()
+    assert not GS.clear_at_offsets(X, pts, on_dish, offsets, cfg).any()  # 3000 points fill the hand
+    z = X.rotation().matrix()[:, 2]
+    outcomes = set()
+    for _ in range(40):
+        keep = rng.random(len(pts)) < 0.002  # a few points: some offsets free, some not
+        got = GS.clear_at_offsets(X, pts[keep], on_dish[keep], offsets, cfg)
+        for d, ok in zip(offsets, got):
+            moved = RigidTransform(X.rotation(), X.translation() + d * z)
+            hit = H.points_in_hand(moved, pts[keep], cfg.width_m, PRE_GRASP_M, cfg.point_margin_m)
+            assert ok == (not hit.any())
+            outcomes.add(bool(ok))
+    assert outcomes == {True, False}
+    # a point between the pads is fine on the dish and not otherwise
+    mid = X @ np.array([0.0, 0.0, -0.01])
+    assert GS.clear_at_offsets(X, mid[None], np.array([True]), np.zeros(1), cfg)[0]
+    assert not GS.clear_at_offsets(X, mid[None], np.array([False]), np.zeros(1), cfg)[0]
+
+
 def test_static_scene_sees_the_counter_and_the_door():
     s = H.StaticScene()
     s.set_dishwasher(OPEN_DOOR)
@@ -235,15 +262,29 @@ def test_the_pre_grasp_lies_back_along_the_approach_axis():
     assert d == pytest.approx(-PRE_GRASP_M * R.matrix()[:, 2])
 
 
-def test_a_grasp_goes_as_deep_as_stays_clear():
+def test_a_grasp_settles_as_deep_as_stays_clear():
     from ttp_drake.manipulation.grasp_sampler import GraspCandidate
 
     c = GraspCandidate(RigidTransform(motions.R_WG_DOWN_Y, [0.3, 0.5, 0.5]), "antipodal", 1.0, 1.0, 0.05,
-                       0.004, 1.0, 0.01)
-    deeper = GS._deepest(c, (0.015, 0.01, 0.005), lambda X: X.translation()[2] > 0.489)
-    assert deeper.X_WG.translation()[2] == pytest.approx(0.49)  # down along the approach axis
-    assert deeper.contact_length_m == pytest.approx(0.02)
-    assert GS._deepest(c, (0.01,), lambda X: False) is c
+                       0.004, 1.0, 0.015)
+    cfg = GS.SelectorConfig()
+    free = lambda X: True  # noqa: E731
+
+    def points_above(z_min):  # the hand is clear of the points while its TCP stays above z_min
+        return lambda X, d: X.translation()[2] - np.asarray(d) > z_min
+
+    def all_free(X, d):
+        return np.ones(len(d), dtype=bool)
+
+    deeper, _ = GS._settle(c, cfg, points_above(0.489), free)
+    assert deeper.X_WG.translation()[2] == pytest.approx(0.491)  # down along the approach axis
+    assert deeper.contact_length_m == pytest.approx(0.024)
+    lifted, _ = GS._settle(c, cfg, all_free, lambda X: X.translation()[2] > 0.503)
+    assert lifted.X_WG.translation()[2] == pytest.approx(0.506)  # off what it would touch
+    short = dataclasses.replace(c, contact_length_m=0.01)  # lifted 6 mm, 4 mm would be left
+    assert GS._settle(short, cfg, all_free, lambda X: X.translation()[2] > 0.503)[0] is None
+    assert GS._settle(c, cfg, all_free, lambda X: X.translation()[2] > 0.52) == (None, "static")
+    assert GS._settle(c, cfg, lambda X, d: np.zeros(len(d), dtype=bool), free) == (None, "cloud")
 
 
 # --- the sampler and the selector on model clouds ----------------------------------------
@@ -434,30 +475,14 @@ def _scenario_with(dishes_yaml: str):
     return load_scenario_string(head + "  dishes:\n" + dishes_yaml + tail, origin="test")
 
 
-def _play(simulator, station, plan, dt_s: float = 0.01):
-    """Feed a joint plan into the station's command ports (the station inside a diagram)."""
-    ctx = simulator.get_mutable_context()
-    sctx = station.GetMyContextFromRoot(ctx)
-    t = plan[0].t_s
-    while t < plan[-1].t_s - 1e-9:
-        t = min(t + dt_s, plan[-1].t_s)
-        q, w = motions.interpolate(plan, t)
-        station.GetInputPort("panda.position").FixValue(sctx, q)
-        station.GetInputPort("hand.position").FixValue(sctx, [w])
-        simulator.AdvanceTo(t)
-
-
 @pytest.mark.slow
 def test_grasps_on_the_rendered_cloud_carry_each_dish_to_the_sink(model):
     """Station cameras -> fusion -> segmentation (each detection's points) -> select_grasp ->
     pick and drop in the sink, in physics: a cup turned 30 degrees, a tray turned 90 and a
     small plate, each taken by its grasp from the point cloud, end in the sink."""
-    from pydrake.systems.analysis import Simulator
-    from pydrake.systems.framework import DiagramBuilder
-
+    from ttp_drake.bench.grasps import look, station_with_perception
     from ttp_drake.closed_loop import where_is
-    from ttp_drake.station import MakeStation, dish_poses, fix_commands
-    from ttp_drake.systems.perception import add_perception
+    from ttp_drake.station import dish_poses
 
     x0, y0 = _near_spot()
     top = layout.COUNTER_TOP_Z_M
@@ -465,28 +490,32 @@ def test_grasps_on_the_rendered_cloud_carry_each_dish_to_the_sink(model):
     yaml = "".join(f"  - category: {c}\n    X_WO: {{translation: [{x}, {y}, "
                    f"{top + category(c).half_extents_m[2]}], rotation: !Rpy {{deg: [0, 0, {yaw}]}}}}\n"
                    for c, x, y, yaw in spec)
-    scenario = _scenario_with(yaml)
-    b = DiagramBuilder()
-    station = b.AddSystem(MakeStation(scenario))
-    perception = add_perception(b, station, scenario.cameras)
-    sim = Simulator(b.Build())
+    sim, station, perception = station_with_perception(_scenario_with(yaml), 0.3)
     ctx = sim.get_mutable_context()
-    fix_commands(station, station.GetMyContextFromRoot(ctx), scenario)
-    sim.AdvanceTo(0.3)
     for cat, *_ in spec:
-        perceived = perception.tokenizer.GetOutputPort("observation").Eval(
-            perception.tokenizer.GetMyContextFromRoot(ctx))
-        cloud = perception.fusion.GetOutputPort("cloud").Eval(perception.fusion.GetMyContextFromRoot(ctx))
+        perceived, cloud, q, dw = look(sim, station, perception)
         od = next((o for o in perceived.observation.dishes if o.category == cat), None)
         assert od is not None, (cat, perceived.left_out)
-        sctx = station.GetMyContextFromRoot(ctx)
-        q = station.GetOutputPort("panda.position_measured").Eval(sctx)
-        dw = station.GetOutputPort("dishwasher.state").Eval(sctx)
         grasps = GS.select_grasp(model, perceived, od.ref, cloud, q, dw)
         assert grasps and grasps[0].sampler == "antipodal", cat
         truth = dish_poses(station, ctx)
         name = min(truth, key=lambda n: np.linalg.norm(truth[n].translation() - od.pose_W[:3]))
         plan = P.pick_and_drop_in_sink(model, q, ctx.get_time(), grasps[0], cat, od.pose_W)
-        _play(sim, station, plan)
+        motions.run_waypoints(sim, station, plan)
         sim.AdvanceTo(ctx.get_time() + 1.0)
         assert where_is(dish_poses(station, ctx)[name].translation()) == "sink", cat
+
+
+def test_bench_grasps_counts_outcomes_per_sampler():
+    from ttp_drake.bench import grasps as B
+    from ttp_drake.cli import parser
+
+    args = parser().parse_args(["bench", "grasps", "--scenes", "2", "--dishes", "4", "--sampler", "pinch"])
+    assert (args.scenes, args.dishes, args.sampler) == (2, 4, "pinch")
+    rows = [{"sampler": "antipodal", "outcome": o, "select_ms": ms}
+            for o, ms in (("sink", 100.0), ("sink", 300.0), ("missed", 200.0), ("no_grasp", 50.0))]
+    rows.append({"sampler": "pinch", "outcome": "sink", "select_ms": 10.0})
+    s = B.summary(rows, "antipodal")
+    counts = (s["antipodal_dishes"], s["antipodal_sink"], s["antipodal_missed"], s["antipodal_no_grasp"])
+    assert counts == (4, 2, 1, 1)
+    assert s["antipodal_success_rate"] == 0.5 and s["antipodal_select_ms"] == 150.0

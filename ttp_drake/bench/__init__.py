@@ -15,6 +15,7 @@ BENCHMARKS: dict[str, str] = {
     "perception": "ttp_drake.bench.perception",
     "station": "ttp_drake.bench.station",
     "episode": "ttp_drake.bench.episode",
+    "grasps": "ttp_drake.bench.grasps",
 }
 
 

@@ -26,9 +26,10 @@ class GraspRequest:
     ``point_cloud`` as (N, 3)), `dish_indices` the chosen dish's points in it (its
     `Detection.indices`). `support_z_m` is the height of the surface the dish stands on
     (points within `support_band_m` above it are the support, whose geometry the plant
-    holds). `dishwasher_q` is (door rad, top rack m, bottom rack m) as measured. `on_edge`:
-    the dish will be stood on edge where it goes (plates and trays into a rack), so the
-    grasp must be one the place turns (a rim, or a tray's short wall)."""
+    holds). `others_indices`: the points of the other objects perceived. `dishwasher_q` is
+    (door rad, top rack m, bottom rack m) as measured. `on_edge`: the dish will be stood on
+    edge where it goes (plates and trays into a rack), so the grasp must be one the place
+    turns (a rim, or a tray's short wall)."""
 
     category: str
     pose_W: np.ndarray  # (7,) xyz + wxyz, the category's box centre as perceived
@@ -37,6 +38,8 @@ class GraspRequest:
     dishwasher_q: np.ndarray = field(default_factory=lambda: np.zeros(3))
     support_z_m: float | None = None  # None: the pose's height less the category's half height
     on_edge: bool = False
+    # the other detected objects' points (None: unknown, every point near the dish may be its own)
+    others_indices: np.ndarray | None = None
 
     @property
     def dish_xyz_W(self) -> np.ndarray:

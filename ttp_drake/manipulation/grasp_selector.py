@@ -39,9 +39,9 @@ from ttp_drake.manipulation.grasp_sampler import GraspCandidate, GraspRequest, G
 from ttp_drake.manipulation.grasps import PRE_GRASP_M, Grasp, PinchSampler
 from ttp_drake.manipulation.hand_collision import (
     OPEN_M,
+    hand_bounds_G,
     pad_half_width_m,
     pad_span_G,
-    points_in_hand,
     static_scene,
 )
 from ttp_drake.scene import motions
@@ -66,9 +66,15 @@ class SelectorConfig:
     duplicate_m: float = 0.01
     duplicate_deg: float = 20.0
     on_edge_min_top_down: float = math.cos(math.radians(25.0))
-    # A grasp that passes is pushed this much deeper along its approach, the most that stays
-    # clear (more of the pads on the dish: a held dish turns less in the fingers)
-    deepen_m: tuple[float, ...] = (0.015, 0.012, 0.009, 0.006, 0.003)
+    # Along its approach axis a candidate goes to the deepest of these offsets (from where it
+    # was sampled) at which the hand is clear: deeper, more of the pads hold the dish (it turns
+    # less in the fingers); shallower, a fingertip that would touch the counter or the dish's
+    # floor is lifted off it, keeping at least `min_contact_m` of contact.
+    settle_m: tuple[float, ...] = (0.015, 0.012, 0.009, 0.006, 0.003, 0.0, -0.003, -0.006, -0.009)
+    min_contact_m: float = 0.006
+    # Points off the dish's cluster within this of it (a fragment segmentation left out, not
+    # another detected dish) are the dish's own surface
+    dish_slack_m: float = 0.006
 
 
 @dataclass
@@ -123,17 +129,14 @@ class GraspSelector:
                 st.duplicates += 1
                 continue
             seen.add(c.X_WG)
-            def clear_of_points(X):
-                return tree is None or hand_clear_of_points(X, obstacles, dish, cfg, tree)
-
-            if not clear_of_points(c.X_WG):
-                st.cloud += 1
+            settled, why = _settle(
+                c, cfg, lambda X, d: clear_at_offsets(X, obstacles, dish, d, cfg, tree) if tree is not None
+                else np.ones(len(d), dtype=bool),
+                lambda X: scene.clear(X, PRE_GRASP_M, cfg.static_margin_m))
+            if settled is None:
+                setattr(st, why, getattr(st, why) + 1)
                 continue
-            if not scene.clear(c.X_WG, PRE_GRASP_M, cfg.static_margin_m):
-                st.static += 1
-                continue
-            c = _deepest(c, cfg.deepen_m,
-                         lambda X: clear_of_points(X) and scene.clear(X, PRE_GRASP_M, cfg.static_margin_m))
+            c = settled
             if request.on_edge and not _turnable(c, request, cfg):
                 st.placement += 1
                 continue
@@ -167,15 +170,20 @@ class GraspSelector:
         return None
 
 
-def _deepest(c: GraspCandidate, steps_m: Sequence[float], clear) -> GraspCandidate:
-    """The candidate moved the farthest of `steps_m` along its approach axis that is `clear`
-    (the candidate itself if none is)."""
+def _settle(c: GraspCandidate, cfg: SelectorConfig, clear_of_points, clear_of_furniture
+            ) -> tuple[GraspCandidate | None, str]:
+    """The candidate moved along its approach axis to the deepest of `cfg.settle_m` at which
+    the hand is clear of the points (`clear_of_points(X, offsets) -> (K,) bools`) and of the
+    furniture (`clear_of_furniture(X) -> bool`), keeping `min_contact_m` of contact; or (None,
+    the check that failed at the sampled depth)."""
+    offsets = np.array([d for d in cfg.settle_m if d >= 0.0 or c.contact_length_m + d >= cfg.min_contact_m])
+    free = clear_of_points(c.X_WG, offsets)
     z = c.X_WG.rotation().matrix()[:, 2]
-    for d in steps_m:
+    for d in offsets[free]:
         X = RigidTransform(c.X_WG.rotation(), c.X_WG.translation() + d * z)
-        if clear(X):
-            return dataclasses.replace(c, X_WG=X, contact_length_m=c.contact_length_m + d)
-    return c
+        if clear_of_furniture(X):
+            return dataclasses.replace(c, X_WG=X, contact_length_m=c.contact_length_m + float(d)), ""
+    return None, ("cloud" if not clear_of_points(c.X_WG, np.zeros(1))[0] else "static")
 
 
 def _angle(R_a: RotationMatrix, R_b: RotationMatrix) -> float:
@@ -210,13 +218,21 @@ class _Seen:
 
 
 def _obstacle_points(request: GraspRequest, cfg: SelectorConfig) -> tuple[np.ndarray, np.ndarray]:
-    """(points (M, 3), mask (M,) of those on the dish): the scene cloud less its support."""
+    """(points (M, 3), mask (M,) of those on the dish): the scene cloud less its support. The
+    dish is its cluster and the points, in no other dish's cluster, within `dish_slack_m` of
+    it (its own surface that segmentation left out: a rim point shaded off its colour)."""
     xyz = np.asarray(request.scene_xyz_W, float)
     dish = np.zeros(len(xyz), dtype=bool)
     dish[np.asarray(request.dish_indices, dtype=np.int64)] = True
     support = request.support_z_m
     if support is None:
         support = float(request.pose_W[2]) - category(request.category).half_extents_m[2]
+    loose = ~dish
+    if request.others_indices is not None:
+        loose[np.asarray(request.others_indices, dtype=np.int64)] = False
+    if dish.any() and loose.any():
+        d, _ = cKDTree(xyz[dish]).query(xyz[loose], distance_upper_bound=cfg.dish_slack_m)
+        dish[np.flatnonzero(loose)[np.isfinite(d)]] = True
     keep = xyz[:, 2] > support + cfg.support_band_m
     return xyz[keep], dish[keep]
 
@@ -225,18 +241,34 @@ def hand_clear_of_points(X_WG: RigidTransform, xyz: np.ndarray, dish: np.ndarray
                          cfg: SelectorConfig = SelectorConfig(), tree: cKDTree | None = None) -> bool:
     """No point of `xyz` (N, 3) inside the open hand along its approach, and none but the
     dish's (`dish`, mask (N,)) between its pads (where they close). `tree`: a KD-tree of xyz."""
+    return bool(clear_at_offsets(X_WG, xyz, dish, np.zeros(1), cfg, tree)[0])
+
+
+def clear_at_offsets(X_WG: RigidTransform, xyz: np.ndarray, dish: np.ndarray, offsets_m: np.ndarray,
+                     cfg: SelectorConfig = SelectorConfig(), tree: cKDTree | None = None) -> np.ndarray:
+    """`hand_clear_of_points` for the hand moved each of `offsets_m` (K,) along its approach
+    axis (positive: deeper): (K,) bools, from one look at the points (a point constrains the
+    offset only through its depth along the approach)."""
+    offsets_m = np.asarray(offsets_m, float)
+    reach = cfg.near_m + PRE_GRASP_M + float(np.max(np.abs(offsets_m)))
     # the hand's boxes, swept back by the approach, lie within this ball around the TCP
-    ball = np.asarray((tree or cKDTree(xyz)).query_ball_point(X_WG.translation(), cfg.near_m + PRE_GRASP_M),
-                      dtype=np.int64)
-    pts, on_dish = xyz[ball], dish[ball]
-    if np.any(points_in_hand(X_WG, pts, cfg.width_m, PRE_GRASP_M, cfg.point_margin_m)):
-        return False
-    q = (pts[~on_dish] - X_WG.translation()) @ X_WG.rotation().matrix()
-    lo, hi = pad_span_G()
-    between = np.abs(q[:, 0]) <= pad_half_width_m() + cfg.point_margin_m
-    between &= np.abs(q[:, 1]) < cfg.width_m / 2
-    between &= (q[:, 2] >= lo - cfg.point_margin_m) & (q[:, 2] <= hi + cfg.point_margin_m)
-    return not np.any(between)
+    ball = np.asarray((tree or cKDTree(xyz)).query_ball_point(X_WG.translation(), reach), dtype=np.int64)
+    q = (xyz[ball] - X_WG.translation()) @ X_WG.rotation().matrix()
+    on_dish = dish[ball]
+    blocked = np.zeros(len(offsets_m), dtype=bool)
+    lo, hi = hand_bounds_G(cfg.width_m, PRE_GRASP_M, cfg.point_margin_m)
+    pad_lo, pad_hi = pad_span_G()
+    between_lo = np.array([-pad_half_width_m(), -cfg.width_m / 2, pad_lo]) - cfg.point_margin_m
+    between_hi = np.array([pad_half_width_m(), cfg.width_m / 2, pad_hi]) + cfg.point_margin_m
+    regions = [(b_lo, b_hi, slice(None)) for b_lo, b_hi in zip(lo, hi)]
+    regions.append((between_lo, between_hi, ~on_dish))  # only the dish between the pads
+    for b_lo, b_hi, who in regions:
+        p = q[who]
+        p = p[np.all((p[:, :2] >= b_lo[:2]) & (p[:, :2] <= b_hi[:2]), axis=1)]
+        if len(p):
+            z = p[:, 2][:, None] - offsets_m[None, :]  # depth in the moved hand's frame
+            blocked |= np.any((z >= b_lo[2]) & (z <= b_hi[2]), axis=0)
+    return ~blocked
 
 
 def _turnable(c: GraspCandidate, request: GraspRequest, cfg: SelectorConfig) -> bool:
@@ -268,9 +300,12 @@ def request_from_perception(perceived, ref: int, cloud, dishwasher_q, on_edge: b
         raise ValueError(f"detection of dish {ref} carries no point indices")
     if on_edge is None:
         on_edge = action_rack is not None and od.category in layout.STAND_ON_EDGE
+    others = [d.indices for j, d in enumerate(perceived.detections) if j != i and d.indices is not None]
+    others += [d.indices for d, _why in perceived.left_out if d.indices is not None]
     return GraspRequest(od.category, np.asarray(od.pose_W, float), np.asarray(cloud.xyz, float),
                         np.asarray(det.indices), np.asarray(dishwasher_q, float).reshape(-1)[:3],
-                        on_edge=on_edge)
+                        on_edge=on_edge,
+                        others_indices=np.concatenate(others) if others else np.zeros(0, dtype=np.int64))
 
 
 def select_grasp(model: motions.ArmModel, perceived, ref: int, cloud, q_now, dishwasher_q,

@@ -71,15 +71,23 @@ def pad_half_width_m() -> float:
     return pad.size[0] / 2
 
 
+def hand_bounds_G(width_m: float = OPEN_M, approach_m: float = 0.0, margin_m: float = 0.0
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """(lo, hi), each (boxes, 3): the hand's boxes in G inflated by `margin_m`, stretched back
+    along -z by `approach_m` (the volume each sweeps on its straight way in)."""
+    boxes = hand_boxes_G(width_m)
+    lo = np.array([b.center_G - b.half_m for b in boxes]) - margin_m
+    hi = np.array([b.center_G + b.half_m for b in boxes]) + margin_m
+    lo[:, 2] -= approach_m
+    return lo, hi
+
+
 def points_in_hand(X_WG: RigidTransform, p_W: np.ndarray, width_m: float = OPEN_M,
                    approach_m: float = 0.0, margin_m: float = 0.003) -> np.ndarray:
     """Mask (N,) of the points `p_W` (N, 3) inside the hand at X_WG, or inside it anywhere on
     its straight way in from `approach_m` back along its approach axis."""
     p_W = np.asarray(p_W, float).reshape(-1, 3)
-    boxes = hand_boxes_G(width_m)
-    lo = np.array([b.center_G - b.half_m for b in boxes]) - margin_m
-    hi = np.array([b.center_G + b.half_m for b in boxes]) + margin_m
-    lo[:, 2] -= approach_m
+    lo, hi = hand_bounds_G(width_m, approach_m, margin_m)
     p_G = (p_W - X_WG.translation()) @ X_WG.rotation().matrix()
     hit = np.zeros(len(p_G), dtype=bool)
     # only the points inside the boxes' union's bounds are tested box by box

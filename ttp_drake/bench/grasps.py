@@ -1,0 +1,150 @@
+"""Grasps from the point cloud, in physics: each dish of generated scenes picked and dropped in the sink.
+
+Scenes: `random_scene` (seeded) with `--dishes` dishes on the counter, as the station spawns
+them. For each scene and each sampler (`--sampler`: antipodal, pinch, or both on the same
+scenes), a fresh station: the cameras look, perception segments the cloud, and for the
+perceived counter dishes one at a time (nearest the arm's base first) `select_grasp` chooses a
+grasp (the sampler alone: no fall-back to the other) and `pick_and_drop_in_sink` carries the
+dish to the sink, by contact only; then the cameras look again.
+
+Per dish: `sink` (it ended in the sink), `missed` (still on the counter), `dropped`
+(elsewhere: the floor, another place), `no_grasp` (no candidate passed the filters), or
+`cannot_execute` (the primitive found no motion). The outcome is read from the plant's
+ground truth (the report's only use of it). `select_ms` is the median time of one selection
+(sampling, filters, IK).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from ttp_drake.cli_types import COUNT, SEED, int_in
+
+SAMPLERS = ("antipodal", "pinch")
+
+
+def add_arguments(p) -> None:
+    p.add_argument("--scenes", type=COUNT, default=3, metavar="N", help="random scenes (default 3)")
+    p.add_argument("--seed", type=SEED, default=0, metavar="S")
+    p.add_argument("--dishes", type=int_in(1, 18), default=6, metavar="K",
+                   help="dishes per scene (default 6)")
+    p.add_argument("--sampler", choices=(*SAMPLERS, "both"), default="both")
+
+
+def _scenario(seed: int, dishes: int):
+    """The default scenario with `dishes` random counter dishes (seeded) instead of its own."""
+    from ttp_drake.scenario import RandomDishes, load_scenario, replace
+
+    return replace(load_scenario(), dishes=[], random_dishes=RandomDishes(count=dishes, seed=seed))
+
+
+def station_with_perception(scenario, settle_s: float = 0.5):
+    """(simulator, station, perception systems): the scenario's station and the perception
+    chain on its cameras, the arm commanded to hold its initial posture, settled `settle_s`."""
+    from pydrake.systems.analysis import Simulator
+    from pydrake.systems.framework import DiagramBuilder
+
+    from ttp_drake.station import MakeStation, fix_commands
+    from ttp_drake.systems.perception import add_perception
+
+    b = DiagramBuilder()
+    station = b.AddSystem(MakeStation(scenario))
+    perception = add_perception(b, station, scenario.cameras)
+    sim = Simulator(b.Build())
+    fix_commands(station, station.GetMyContextFromRoot(sim.get_mutable_context()), scenario)
+    sim.AdvanceTo(settle_s)
+    return sim, station, perception
+
+
+def look(sim, station, perception):
+    """What the grasp stage is given at a decision: (Perceived, the fused cloud it was
+    segmented from, the arm's measured joints, the dishwasher's joints)."""
+    ctx = sim.get_mutable_context()
+    perceived = perception.tokenizer.GetOutputPort("observation").Eval(
+        perception.tokenizer.GetMyContextFromRoot(ctx))
+    cloud = perception.fusion.GetOutputPort("cloud").Eval(perception.fusion.GetMyContextFromRoot(ctx))
+    sctx = station.GetMyContextFromRoot(ctx)
+    return (perceived, cloud, station.GetOutputPort("panda.position_measured").Eval(sctx),
+            station.GetOutputPort("dishwasher.state").Eval(sctx))
+
+
+def run_scene(seed: int, dishes: int, sampler_name: str) -> list[dict]:
+    """One scene with one sampler: a row per dish picked (see the module docstring)."""
+    from ttp_drake.closed_loop import where_is
+    from ttp_drake.manipulation import grasp_selector as GS
+    from ttp_drake.manipulation import primitives as P
+    from ttp_drake.manipulation.antipodal import AntipodalSampler
+    from ttp_drake.manipulation.grasps import PinchSampler
+    from ttp_drake.scene import motions
+    from ttp_drake.station import dish_poses
+    from ttp_drake.task import layout
+
+    sim, station, perception = station_with_perception(_scenario(seed, dishes))
+    ctx = sim.get_mutable_context()
+    model = motions.arm_model()
+    sampler = AntipodalSampler() if sampler_name == "antipodal" else PinchSampler()
+    selector = GS.GraspSelector(model, [sampler])
+    base = np.asarray(layout.ROBOT_BASE_XYZ_M[:2])
+    rows, tried = [], set()
+    for _ in range(dishes):
+        perceived, cloud, q, dw = look(sim, station, perception)
+        left = [od for od in perceived.observation.dishes
+                if od.on_counter and _key(od) not in tried]
+        if not left:
+            break
+        od = min(left, key=lambda o: float(np.linalg.norm(np.asarray(o.pose_W[:2]) - base)))
+        tried.add(_key(od))
+        truth = dish_poses(station, ctx)
+        name = min(truth, key=lambda n: float(np.linalg.norm(truth[n].translation() - od.pose_W[:3])))
+        t0 = time.perf_counter()
+        grasps = GS.select_grasp(model, perceived, od.ref, cloud, q, dw, selector=selector)
+        row = {"scene_seed": seed, "sampler": sampler_name, "category": od.category,
+               "select_ms": 1000.0 * (time.perf_counter() - t0), "candidates": selector.stats.proposed,
+               "rejected": {k: getattr(selector.stats, k) for k in ("duplicates", "cloud", "static", "ik")},
+               "pose_W": [round(float(v), 4) for v in od.pose_W[:3]]}
+        if not grasps:
+            rows.append({**row, "outcome": "no_grasp"})
+            continue
+        try:
+            plan = P.pick_and_drop_in_sink(model, q, ctx.get_time(), grasps[0], od.category, od.pose_W)
+        except P.CannotExecute as e:
+            rows.append({**row, "outcome": "cannot_execute", "reason": str(e)})
+            continue
+        motions.run_waypoints(sim, station, plan)
+        sim.AdvanceTo(ctx.get_time() + 1.0)
+        where = where_is(dish_poses(station, ctx)[name].translation())
+        outcome = {"sink": "sink", "counter": "missed"}.get(where, "dropped")
+        rows.append({**row, "outcome": outcome, "ended_in": where})
+    return rows
+
+
+def _key(od) -> tuple:
+    """A perceived dish across looks (perception renumbers them): category and 2 cm cell."""
+    return (od.category, *np.round(np.asarray(od.pose_W[:2]) / 0.02).astype(int).tolist())
+
+
+def summary(rows: list[dict], sampler_name: str) -> dict:
+    mine = [r for r in rows if r["sampler"] == sampler_name]
+    n = len(mine)
+    out = {f"{sampler_name}_dishes": n}
+    for outcome in ("sink", "missed", "dropped", "no_grasp", "cannot_execute"):
+        out[f"{sampler_name}_{outcome}"] = sum(r["outcome"] == outcome for r in mine)
+    out[f"{sampler_name}_success_rate"] = out[f"{sampler_name}_sink"] / n if n else 0.0
+    out[f"{sampler_name}_select_ms"] = float(np.median([r["select_ms"] for r in mine])) if n else 0.0
+    return out
+
+
+def run(args) -> dict:
+    names = SAMPLERS if args.sampler == "both" else (args.sampler,)
+    rows = []
+    t0 = time.perf_counter()
+    for i in range(args.scenes):
+        for name in names:
+            rows += run_scene(args.seed + i, args.dishes, name)
+    report = {"scenes": args.scenes, "dishes_per_scene": args.dishes, "wall_s": time.perf_counter() - t0}
+    for name in names:
+        report.update(summary(rows, name))
+    report["rows"] = rows
+    return report
