@@ -466,13 +466,19 @@ def test_sweep_dishes_of_generated_scenes_get_a_grasp(model):
 
 # --- the whole chain, rendered and in physics ---------------------------------------------
 
-def _scenario_with(dishes_yaml: str):
-    from ttp_drake.scenario import DEFAULT_SCENARIO_FILE, load_scenario_string
+def _scenario_with(spec):
+    """The default scenario with these counter dishes ((category, x, y, yaw_deg), resting) only."""
+    from pydrake.common.schema import Transform
 
-    text = DEFAULT_SCENARIO_FILE.read_text()
-    head, rest = text.split("  dishes:\n", 1)
-    tail = rest[rest.index("  random_dishes:"):]
-    return load_scenario_string(head + "  dishes:\n" + dishes_yaml + tail, origin="test")
+    from ttp_drake.scenario import DishSpawn, RandomDishes, load_scenario, replace
+
+    spawns = []
+    for c, x, y, yaw in spec:
+        t = Transform()
+        t.translation = [x, y, layout.COUNTER_TOP_Z_M + category(c).half_extents_m[2]]
+        t.set_rotation_rpy_deg([0.0, 0.0, yaw])
+        spawns.append(DishSpawn(category=c, X_WO=t))
+    return replace(load_scenario(), dishes=spawns, random_dishes=RandomDishes())
 
 
 @pytest.mark.slow
@@ -480,17 +486,12 @@ def test_grasps_on_the_rendered_cloud_carry_each_dish_to_the_sink(model):
     """Station cameras -> fusion -> segmentation (each detection's points) -> select_grasp ->
     pick and drop in the sink, in physics: a cup turned 30 degrees, a tray turned 90 and a
     small plate, each taken by its grasp from the point cloud, end in the sink."""
-    from ttp_drake.bench.grasps import look, station_with_perception
-    from ttp_drake.closed_loop import where_is
+    from ttp_drake.bench.grasps import in_sink, look, play, station_with_perception
     from ttp_drake.station import dish_poses
 
     x0, y0 = _near_spot()
-    top = layout.COUNTER_TOP_Z_M
     spec = [("cup", x0 - 0.26, y0, 30.0), ("tray", x0, y0 + 0.02, 90.0), ("small_plate", x0 + 0.24, y0, 0.0)]
-    yaml = "".join(f"  - category: {c}\n    X_WO: {{translation: [{x}, {y}, "
-                   f"{top + category(c).half_extents_m[2]}], rotation: !Rpy {{deg: [0, 0, {yaw}]}}}}\n"
-                   for c, x, y, yaw in spec)
-    sim, station, perception = station_with_perception(_scenario_with(yaml), 0.3)
+    sim, station, perception = station_with_perception(_scenario_with(spec), 0.3)
     ctx = sim.get_mutable_context()
     for cat, *_ in spec:
         perceived, cloud, q, dw = look(sim, station, perception)
@@ -501,9 +502,14 @@ def test_grasps_on_the_rendered_cloud_carry_each_dish_to_the_sink(model):
         truth = dish_poses(station, ctx)
         name = min(truth, key=lambda n: np.linalg.norm(truth[n].translation() - od.pose_W[:3]))
         plan = P.pick_and_drop_in_sink(model, q, ctx.get_time(), grasps[0], cat, od.pose_W)
-        motions.run_waypoints(sim, station, plan)
+        t_open = [w for w in plan if w.width_m == 0.0][-1].t_s
+        play(sim, station, [w for w in plan if w.t_s <= t_open])
+        held_z = dish_poses(station, ctx)[name].translation()[2]
+        assert held_z > layout.COUNTER_TOP_Z_M + 0.05, (cat, "not carried over the sink")
+        play(sim, station, [w for w in plan if w.t_s >= t_open])
         sim.AdvanceTo(ctx.get_time() + 1.0)
-        assert where_is(dish_poses(station, ctx)[name].translation()) == "sink", cat
+        p = dish_poses(station, ctx)[name].translation()
+        assert in_sink(p) and p[2] < held_z - 0.05, (cat, p)  # let go, it fell into the basin
 
 
 def test_bench_grasps_counts_outcomes_per_sampler():

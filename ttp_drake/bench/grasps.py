@@ -7,7 +7,7 @@ perceived counter dishes one at a time (nearest the arm's base first) `select_gr
 grasp (the sampler alone: no fall-back to the other) and `pick_and_drop_in_sink` carries the
 dish to the sink, by contact only; then the cameras look again.
 
-Per dish: `sink` (it ended in the sink), `missed` (still on the counter), `dropped`
+Per dish: `sink` (it fell into the sink's basin), `missed` (still on the counter), `dropped`
 (elsewhere: the floor, another place), `no_grasp` (no candidate passed the filters), or
 `cannot_execute` (the primitive found no motion). The outcome is read from the plant's
 ground truth (the report's only use of it). `select_ms` is the median time of one selection
@@ -70,6 +70,22 @@ def look(sim, station, perception):
             station.GetOutputPort("dishwasher.state").Eval(sctx))
 
 
+def play(sim, station, plan: list, dt_s: float = 0.01) -> None:
+    """Feeds a primitive's joint plan (`motions.Waypoint`s) into the station's command ports,
+    the station inside a larger diagram, until the plan's last waypoint."""
+    from ttp_drake.scene import motions
+
+    ctx = sim.get_mutable_context()
+    sctx = station.GetMyMutableContextFromRoot(ctx)
+    t = plan[0].t_s
+    while t < plan[-1].t_s - 1e-9:
+        t = min(t + dt_s, plan[-1].t_s)
+        q, w = motions.interpolate(plan, t)
+        station.GetInputPort("panda.position").FixValue(sctx, q)
+        station.GetInputPort("hand.position").FixValue(sctx, [w])
+        sim.AdvanceTo(t)
+
+
 def run_scene(seed: int, dishes: int, sampler_name: str) -> list[dict]:
     """One scene with one sampler: a row per dish picked (see the module docstring)."""
     from ttp_drake.closed_loop import where_is
@@ -112,12 +128,24 @@ def run_scene(seed: int, dishes: int, sampler_name: str) -> list[dict]:
         except P.CannotExecute as e:
             rows.append({**row, "outcome": "cannot_execute", "reason": str(e)})
             continue
-        motions.run_waypoints(sim, station, plan)
+        play(sim, station, plan)
         sim.AdvanceTo(ctx.get_time() + 1.0)
-        where = where_is(dish_poses(station, ctx)[name].translation())
-        outcome = {"sink": "sink", "counter": "missed"}.get(where, "dropped")
+        p = dish_poses(station, ctx)[name].translation()
+        where = where_is(p)
+        outcome = "sink" if in_sink(p) else "missed" if where == "counter" else "dropped"
         rows.append({**row, "outcome": outcome, "ended_in": where})
     return rows
+
+
+def in_sink(p_W) -> bool:
+    """Whether a dish let go over the sink fell into its basin: inside its footprint, below
+    the drop height (on the sink's floor, or on dishes dropped before it, whose pile may reach
+    above the counter top)."""
+    from ttp_drake.task import layout
+
+    s = layout.SINK
+    return bool(s.x_min < p_W[0] < s.x_max and s.y_min < p_W[1] < s.y_max
+                and p_W[2] < layout.SINK_DROP_XYZ_M[2] - 0.05)
 
 
 def _key(od) -> tuple:

@@ -155,19 +155,33 @@ class GraspSelector:
         return [kept[best][1]] + [g for i, (_c, g) in enumerate(kept) if i != best]
 
     def _ik(self, c: GraspCandidate, q_seed: np.ndarray) -> Grasp | None:
-        """Pre-grasp then grasp by IK, the hand turned whichever way is nearer its posture now."""
+        """Pre-grasp then grasp by IK, the hand turned whichever way about its approach axis is
+        nearer its posture now (the other if that has none). The grasp keeps the turn the
+        pre-grasp's solution has, so the descent does not turn the wrist."""
         R_now = motions.tcp_pose(self.model, q_seed).rotation()
-        options = [c.X_WG, RigidTransform(c.X_WG.rotation() @ _FLIP, c.X_WG.translation())]
+        options = [c.X_WG, _flipped(c.X_WG)]
         options.sort(key=lambda X: _angle(X.rotation(), R_now))
         for X in options:
-            g = Grasp(X, q_seed, q_seed, self.config.width_m, c.sampler)
             try:
-                q_pre = motions.solve_ik(self.model, g.X_WPre, q_seed)
+                q_pre = motions.solve_ik(self.model, Grasp(X, q_seed, q_seed, 0.0).X_WPre, q_seed)
+                X = _as_reached(X, motions.tcp_pose(self.model, q_pre))
                 q = motions.solve_ik(self.model, X, q_pre)
             except motions.IkFailed:
                 continue
+            if _angle(motions.tcp_pose(self.model, q).rotation(), X.rotation()) > 0.1:
+                continue  # solved for the hand turned the other way: the descent would turn it
             return Grasp(X, q, q_pre, self.config.width_m, c.sampler)
         return None
+
+
+def _flipped(X: RigidTransform) -> RigidTransform:
+    return RigidTransform(X.rotation() @ _FLIP, X.translation())
+
+
+def _as_reached(X: RigidTransform, X_reached: RigidTransform) -> RigidTransform:
+    """X or X turned half about its approach axis (the same grasp), whichever orientation the
+    pose the IK reached has."""
+    return min((X, _flipped(X)), key=lambda Y: _angle(Y.rotation(), X_reached.rotation()))
 
 
 def _settle(c: GraspCandidate, cfg: SelectorConfig, clear_of_points, clear_of_furniture

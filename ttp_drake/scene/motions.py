@@ -163,18 +163,16 @@ def interpolate(waypoints: list[Waypoint], t: float) -> tuple[np.ndarray, float]
 def run_waypoints(simulator, station, waypoints: list[Waypoint], dt_s: float = 0.01,
                   monitor=None) -> None:
     """Steps the simulator from the first to the last waypoint time, feeding the
-    interpolated arm joints and hand width into panda.position and hand.position (of the
-    station, whether it is the simulated diagram or a part of it)."""
+    interpolated arm joints and hand width into panda.position and hand.position."""
     ctx = simulator.get_mutable_context()
-    station_ctx = station.GetMyMutableContextFromRoot(ctx)
     q_port, w_port = station.GetInputPort("panda.position"), station.GetInputPort("hand.position")
     t = waypoints[0].t_s
     t_end = waypoints[-1].t_s
     while t < t_end - 1e-9:
         t = min(t + dt_s, t_end)
         q, w = interpolate(waypoints, t)
-        q_port.FixValue(station_ctx, q)
-        w_port.FixValue(station_ctx, [w])
+        q_port.FixValue(ctx, q)
+        w_port.FixValue(ctx, [w])
         simulator.AdvanceTo(ctx.get_time() + dt_s)
         if monitor is not None:
             monitor(ctx)
