@@ -4,7 +4,12 @@ from ttp_drake.perception import segmentation as seg
 from ttp_drake.perception.classify import colour_labels
 from ttp_drake.perception.fusion import WORK_AREA_NAMES, work_areas
 from ttp_drake.perception.synthetic import SynthDish, plane_points, scene_cloud
-from ttp_drake.task.categories import CATEGORY_NAMES, palette
+from ttp_drake.task import layout
+from ttp_drake.task.categories import CATEGORY_NAMES, category, palette
+
+
+def standing(name, x, y, support_z):
+    return SynthDish(name, (x, y, support_z + category(name).half_extents_m[2]))
 
 
 def test_support_plane_found_near_its_known_height_and_removed():
@@ -70,9 +75,13 @@ def test_small_and_large_clusters_are_rejected_with_a_reason():
 
 
 def test_segment_finds_every_dish_of_a_scene():
-    dishes = [SynthDish("big_bowl", (0.0, 0.6, 0.50)),
-              SynthDish("small_bowl", (0.0 + 0.095 + 0.082, 0.6, 0.484)),  # touching
-              SynthDish("glass", (0.6, -0.1, 0.469)), SynthDish("glass", (0.6, 0.0, 0.469))]
+    x, y = layout.COUNTER.center
+    rack_x = layout.rack("top").center_x_m(True)
+    top = layout.rack("top").floor_z_m
+    dishes = [standing("big_bowl", x, y, layout.COUNTER_TOP_Z_M),
+              standing("small_bowl", x + 0.095 + 0.082, y, layout.COUNTER_TOP_Z_M),  # touching
+              standing("glass", rack_x, -0.1, top), standing("glass", rack_x, 0.0, top)]
+    assert all(layout.spawn_reachable(*d.p_WO[:2]) for d in dishes[:2])
     cloud = scene_cloud(dishes, spacing_m=0.005)
     out = seg.segment(cloud.xyz, cloud.rgb, cloud.area, work_areas(), WORK_AREA_NAMES, colour_labels)
     found = sorted(CATEGORY_NAMES[c.label] for c in out.clusters)

@@ -67,7 +67,8 @@ def test_rendered_station_to_tokens_matches_ground_truth(diagram):
         d_ = min(obs.dishes, key=lambda o: np.linalg.norm(o.pose_W[:3] - p))
         assert d_.category == category
         assert np.linalg.norm(d_.pose_W[:3] - p) < 0.01, (category, d_.pose_W, p)
-        assert d_.on_counter == (p[1] > 0.3)
+        c = layout.COUNTER
+        assert d_.on_counter == (c.x_min <= p[0] <= c.x_max and c.y_min <= p[1] <= c.y_max)
     assert list(perceived.candidates.values()) == [cand]
     assert tokens.refs[-4:] == ["door", "top", "bottom", "act"]
     assert np.all(tokens.marker[:7] == MARKER_OBJECT) and tokens.pickable[:7].sum() == 6
