@@ -92,7 +92,8 @@ def _hardware_scenario(relative_dynamics_factor=0.2, position_margin_rad=0.05, t
     0.15 rad when its clock runs slow on a loaded machine (a real arm's, by ~1 mrad): a
     tracking bound of 0.5 rad."""
     s = load_scenario(HARDWARE_YAML)
-    safety = SafetySettings(position_margin_rad=position_margin_rad, tracking_error_rad=tracking_error_rad)
+    safety = SafetySettings(position_margin_rad=position_margin_rad, tracking_error_rad=tracking_error_rad,
+                            fault_timeout_s=0.3)  # franky-sim starved of CPU has missed 50 ms
     return dataclasses.replace(s, driver=HardwareDriver(
         franka_hostname="127.0.0.1", realtime=False, relative_dynamics_factor=relative_dynamics_factor,
         realsense_serials=["software"] * 3, safety=safety))

@@ -21,7 +21,7 @@ default:
   hardware: true
   cameras: []
   driver: {franka_hostname: 127.0.0.1, realtime: false, relative_dynamics_factor: 0.3,
-           realsense_serials: []}
+           realsense_serials: [], safety: {fault_timeout_s: 0.3}}
 """
 
 

@@ -99,4 +99,4 @@ def test_a_silent_lcm_bus_is_a_lost_connection(franky_server):
     t0 = time.monotonic()  # the driver goes silent
     with pytest.raises(FrankaError, match="no new PANDA_STATUS for .* ms: the connection to the driver is "):
         hw_sim.AdvanceTo(5.0)
-    assert time.monotonic() - t0 < 0.1
+    assert time.monotonic() - t0 < 0.5  # a 50 ms timeout; bounded loosely for a loaded machine

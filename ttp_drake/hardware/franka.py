@@ -47,10 +47,14 @@ from ttp_drake.hardware.stopping import FrankaError, one_line
 
 HAND_MAX_WIDTH_M = 0.08
 STOP_TIMEOUT_S = 3.0  # the longest a stop motion is waited for
-# A new streamed motion at most this often, on the robot's clock: each takes over the running
-# one by planning anew, and a takeover every cycle or two keeps the arm from ever getting up
-# to speed (against franky-sim: 0.13 rad behind a 0.5 rad smoothstep at 10 ms, on par at 20).
-STREAM_INTERVAL_S = 0.02
+# A new streamed motion at most this often, on the robot's clock, aimed this far ahead along
+# the stream's velocity: each motion takes over the running one by planning anew, and a
+# takeover every cycle or two keeps the arm from getting up to speed. Against franky-sim, a
+# 1 rad smoothstep in 1 s: franky's commanded position at most 0.38 rad behind streaming every
+# 10 ms, 0.11 every 50 ms, 0.064 every 50 ms aimed 80 ms ahead (benchmarks/hardware_tracking.py
+# measures the closed loop's plans).
+STREAM_INTERVAL_S = 0.05
+LOOKAHEAD_S = 0.08
 MAX_BEHIND_S = 0.05  # the diagram this far behind the wall clock: pace from now on
 
 
@@ -172,6 +176,8 @@ class FrankaArmDriver(LeafSystem):
         self._cause: str | None = None  # why the arm was stopped (it stays stopped)
         self._connection_lost = False
         self._paused = False
+        self._closed = False
+        self._watchdog_thread: threading.Thread | None = None
         self._last_tick = time.monotonic()
         self._anchor: tuple[float, float] | None = None  # (wall clock, diagram time) in step
         self._robot_time: float | None = None
@@ -193,7 +199,9 @@ class FrankaArmDriver(LeafSystem):
                                      prerequisites_of_calc={self.xd_ticket()})
         if robot is not None:
             stopping.register(self)
-            threading.Thread(target=self._watchdog, name="franka-arm-watchdog", daemon=True).start()
+            self._watchdog_thread = threading.Thread(target=self._watchdog, name="franka-arm-watchdog",
+                                                     daemon=True)
+            self._watchdog_thread.start()
 
     @property
     def robot(self):
@@ -279,7 +287,9 @@ class FrankaArmDriver(LeafSystem):
         due = self._sent_at is None or self._robot_time - self._sent_at >= STREAM_INTERVAL_S
         if self._sent is None or self._paused or (due and needs_new_target(self._sent, q, self._tolerance)):
             dq = stream_velocity(self._stream, self._period, self._envelope.v_stream)
-            waypoint = franky.JointWaypoint(franky.JointState(q, dq))
+            # aimed where the plan will be when the next one takes over (checked, as sent)
+            q_aim = self._envelope.check_position(q + dq * LOOKAHEAD_S)
+            waypoint = franky.JointWaypoint(franky.JointState(q_aim, dq))
             self._robot.move(franky.JointWaypointMotion([waypoint], self._factors.stream,
                                                         return_when_finished=False),
                              asynchronous=True)
@@ -308,6 +318,16 @@ class FrankaArmDriver(LeafSystem):
             self.stop_s = time.monotonic() - t0
             stopping.unregister(self)
 
+    def close(self) -> None:
+        """End the watchdog and wait for franky's motion thread (at exit)."""
+        self._closed = True
+        if self._watchdog_thread is not None and self._watchdog_thread is not threading.current_thread():
+            self._watchdog_thread.join(1.0)
+        try:
+            self._robot.join_motion(1.0)
+        except Exception:  # the motion's error was reported when it stopped the arm
+            pass
+
     def recover(self) -> bool:
         """franky's `recover_from_errors` (only when asked: the user has seen the cause)."""
         with self._lock:
@@ -334,7 +354,7 @@ class FrankaArmDriver(LeafSystem):
         while True:
             time.sleep(self._period)
             d = me()
-            if d is None or d._cause is not None:
+            if d is None or d._cause is not None or d._closed:
                 return
             if time.monotonic() - d._last_tick > d._safety.watchdog_s:
                 d._pause()

@@ -147,6 +147,9 @@ class LcmArmGate(LeafSystem):
         target = self._envelope.last_target() if self._started else None
         self._envelope.check_measured(self._q_measured, np.asarray(msg.joint_velocity, float), target)
 
+    def close(self) -> None:
+        pass
+
     def stop(self, cause: str) -> None:
         """Hold where the arm was last measured (one command), and remember why."""
         if self._cause is not None:

@@ -4,8 +4,18 @@ from __future__ import annotations
 
 import threading
 import time
+import weakref
 from collections.abc import Callable
 from typing import Any
+
+_READERS: weakref.WeakSet = weakref.WeakSet()
+
+
+def stop_readers(join_s: float = 0.5) -> None:
+    """Stop every reader and wait for it (no device call may be in flight when the
+    interpreter shuts down: a C++ thread cut short there aborts the process)."""
+    for r in list(_READERS):
+        r.stop(join_s)
 
 
 class LatestReading:
@@ -18,10 +28,14 @@ class LatestReading:
         self.value, self.at, self.error = value, time.monotonic(), None
         self._read, self._idle = read, idle_s
         self._stopped = False
-        threading.Thread(target=self._loop, name=name, daemon=True).start()
+        self._thread = threading.Thread(target=self._loop, name=name, daemon=True)
+        self._thread.start()
+        _READERS.add(self)
 
-    def stop(self) -> None:
+    def stop(self, join_s: float = 0.0) -> None:
         self._stopped = True
+        if join_s > 0 and self._thread is not threading.current_thread():
+            self._thread.join(join_s)
 
     def _loop(self) -> None:
         from ttp_drake.hardware.stopping import one_line

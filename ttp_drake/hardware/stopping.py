@@ -19,7 +19,8 @@ from contextlib import contextmanager
 
 from ttp_drake.errors import UserError
 
-_ACTIVE: weakref.WeakSet = weakref.WeakSet()
+_ACTIVE: weakref.WeakSet = weakref.WeakSet()  # drivers whose arm may move
+_ALL: weakref.WeakSet = weakref.WeakSet()  # every connected driver (closed at exit)
 
 
 class FrankaError(UserError):
@@ -48,6 +49,7 @@ def one_line(e: BaseException) -> str:
 
 def register(driver) -> None:
     _ACTIVE.add(driver)
+    _ALL.add(driver)
 
 
 def unregister(driver) -> None:
@@ -67,7 +69,16 @@ def stop_all(cause: str) -> None:
         driver.stop(cause)
 
 
-atexit.register(stop_all, "the process exits")
+def _at_exit() -> None:
+    from ttp_drake.hardware.reader import stop_readers
+
+    stop_all("the process exits")
+    for driver in list(_ALL):
+        driver.close()
+    stop_readers()
+
+
+atexit.register(_at_exit)
 
 
 @contextmanager
