@@ -79,6 +79,29 @@ def test_bench_station_reports_realtime_factor(tmp_path):
 
 
 @pytest.mark.slow
+def test_bench_station_path_reaches_its_targets_clear_of_the_kitchen():
+    """The scripted path's postures put the hand at its layout targets, and every joint move
+    of the loop (start, targets, start) keeps the arm clear of the kitchen and the dishwasher."""
+    import numpy as np
+
+    from ttp_drake.bench.station import scripted_path, scripted_targets
+    from ttp_drake.manipulation.reach import Workcell
+    from ttp_drake.scenario import load_scenario
+    from ttp_drake.scene import motions
+
+    scenario = load_scenario()
+    cell = Workcell()
+    q0 = np.asarray(scenario.panda.q0)
+    qs = scripted_path(cell.model, q0)
+    for q, p in zip(qs, scripted_targets(), strict=True):
+        assert np.linalg.norm(motions.tcp_pose(cell.model, q).translation() - p) < 2e-3
+    d = scenario.dishwasher
+    dw = (d.door_rad, d.top_rack_m, d.bottom_rack_m)
+    loop = [q0, *qs, q0]
+    assert all(cell.edge_free(a, b, scenario.panda.hand_width0_m, dw) for a, b in zip(loop, loop[1:]))
+
+
+@pytest.mark.slow
 def test_simulate_meshcat_serves_on_localhost(monkeypatch, capsys):
     import io
 

@@ -15,16 +15,30 @@ def add_arguments(p) -> None:
                    help="render every camera once per this many simulated seconds")
 
 
+def scripted_targets() -> list[tuple[float, float, float]]:
+    """Hand positions from the layout: over the counter's middle, over the sink, and where
+    the pulled-out top rack's two sides are (in front of the dishwasher), all high enough to
+    pass over the dishes. In this order the joint moves between them, and back to the start
+    posture, keep the arm clear of the kitchen and the closed dishwasher."""
+    from ttp_drake.task import layout
+
+    above_counter = layout.COUNTER_TOP_Z_M + 0.30
+    top = layout.rack("top")
+    x_rack, above_rack = top.center_x_m(True), top.floor_z_m + top.wall_height_m + 0.20
+    side = top.inner_size_m[1] / 2 - 0.08
+    return [(*layout.COUNTER.center, above_counter), (*layout.SINK.center, above_counter),
+            (x_rack, -side, above_rack), (x_rack, side, above_rack)]
+
+
 def scripted_path(model, q0):
-    """Waypoints over the counter and the dishwasher front and back, 2 s apart (IK)."""
+    """The arm's postures at `scripted_targets` (hand pointing down), each from the last (IK)."""
     import numpy as np
     from pydrake.math import RigidTransform
 
     from ttp_drake.scene import motions
 
-    targets = [(0.30, 0.45, 0.75), (0.55, 0.25, 0.70), (0.45, -0.20, 0.75), (0.30, 0.0, 0.60)]
     qs, q = [], np.asarray(q0, float)
-    for p in targets:
+    for p in scripted_targets():
         q = motions.solve_ik(model, RigidTransform(motions.R_WG_DOWN_Y, list(p)), q)
         qs.append(q)
     return qs
