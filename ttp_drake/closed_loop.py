@@ -1,6 +1,6 @@
 """The closed loop: cameras -> perception -> TTP decision -> grasp -> arm primitive -> physics.
 
-`MakeClosedLoopDiagram` wires the whole diagram of the architecture (section 1): station ->
+`MakeClosedLoopDiagram` wires the whole diagram of docs/design.md §1: station ->
 PointCloudFusion -> ObjectSegmenter -> Tokenizer -> TtpPlanner, and PickPlaceController ->
 the station's `panda.position` / `hand.position`. `run_episode` drives it one decision at a
 time: it reads the planner's decision on what the cameras see now, turns it into an arm

@@ -16,14 +16,9 @@ import time
 
 def add_arguments(p) -> None:
     from ttp_drake.cli_types import SEED, int_in
-    from ttp_drake.commands.demo import DEFAULT_CHECKPOINT, DEFAULT_PROMPT
+    from ttp_drake.commands.demo import add_episode_arguments
 
-    p.add_argument("--scenario", metavar="YAML", help="scenario file (default: diagrams/default.yaml)")
-    p.add_argument("--scenario-name", default="default", metavar="NAME")
-    p.add_argument("--prompt", default=str(DEFAULT_PROMPT), metavar="FILE",
-                   help="prompt of the single episode (ignored with --scenes)")
-    p.add_argument("--checkpoint", default=str(DEFAULT_CHECKPOINT), metavar="DIR")
-    p.add_argument("--policy", choices=("ttp", "expert"), default="ttp")
+    add_episode_arguments(p, prompt_help="prompt of the single episode (ignored with --scenes)")
     p.add_argument("--max-steps", type=int_in(1, 1000), default=60, metavar="N",
                    help="decisions per episode (default 60)")
     p.add_argument("--scenes", type=int_in(0, 1000), default=0, metavar="N",

@@ -27,8 +27,6 @@ from pathlib import Path
 from ttp_drake.cli_types import int_in
 from ttp_drake.resources import DEFAULT_PROMPT, TTP_CHECKPOINT
 
-DEFAULT_CHECKPOINT = TTP_CHECKPOINT  # callers are moving to ttp_drake.resources
-
 SETTLE_S = 0.5
 
 
@@ -43,12 +41,12 @@ def register(sub) -> None:
     p.set_defaults(run=run)
 
 
-def add_episode_arguments(p: argparse.ArgumentParser) -> None:
+def add_episode_arguments(p: argparse.ArgumentParser,
+                          prompt_help: str = "the demonstration: a session file or a snapshots file") -> None:
     """The flags of an episode on the closed-loop diagram (`demo`, `bench episode`)."""
     p.add_argument("--scenario", metavar="YAML", help="scenario file (default: diagrams/default.yaml)")
     p.add_argument("--scenario-name", default="default", metavar="NAME", help="which scenario of the file")
-    p.add_argument("--prompt", default=str(DEFAULT_PROMPT), metavar="FILE",
-                   help="the demonstration: a session file or a snapshots file")
+    p.add_argument("--prompt", default=str(DEFAULT_PROMPT), metavar="FILE", help=prompt_help)
     p.add_argument("--checkpoint", default=str(TTP_CHECKPOINT), metavar="DIR",
                    help="the planner's checkpoint directory")
     p.add_argument("--policy", choices=("ttp", "expert"), default="ttp",

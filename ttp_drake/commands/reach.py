@@ -20,8 +20,9 @@ def register(sub) -> None:
                    help="door angles and rack positions checked per handle (default: 7)")
     p.add_argument("--stride", type=int_in(1, 50), default=1, metavar="K",
                    help="check every K-th rack candidate (default: 1, all)")
-    p.add_argument("--json", metavar="OUT", help="write every set, place by place, as JSON")
-    p.add_argument("--plot", metavar="OUT.png", help="write a top view coloured by reach")
+    p.add_argument("--json", metavar="OUT",
+                   help="write every set, place by place, as JSON (default: printed only)")
+    p.add_argument("--plot", metavar="OUT.png", help="write a top view coloured by reach (default: none)")
     p.set_defaults(run=run)
 
 

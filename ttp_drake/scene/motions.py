@@ -1,9 +1,10 @@
-"""Scripted arm motions for tests, the benchmark and demos: IK for a hand pose, joint paths.
+"""The arm's motion building blocks: IK for a hand pose, straight hand lines, timed waypoints.
 
 The IK runs on a small plant holding only the arm and the hand, built from the same model
 files and welds as the station, so its joint angles drive the station's `panda.position`.
-This is not the project's grasp planner (that is `manipulation/`): it is the simplest honest
-way to move the real simulated arm through given hand poses.
+The manipulation primitives (`ttp_drake.manipulation.primitives`: approach, pinch, place,
+door and rack strokes) and `PickPlaceController` are made of these; the station benchmark and
+the physics tests script the arm with them directly.
 """
 
 from __future__ import annotations
