@@ -27,10 +27,12 @@ SAMPLERS = ("antipodal", "pinch")
 
 def add_arguments(p) -> None:
     p.add_argument("--scenes", type=COUNT, default=3, metavar="N", help="random scenes (default 3)")
-    p.add_argument("--seed", type=SEED, default=0, metavar="S")
+    p.add_argument("--seed", type=SEED, default=0, metavar="S", help="seed of the random scenes")
     p.add_argument("--dishes", type=int_in(1, 18), default=6, metavar="K",
                    help="dishes per scene (default 6)")
-    p.add_argument("--sampler", choices=(*SAMPLERS, "both"), default="both")
+    p.add_argument("--sampler", choices=(*SAMPLERS, "both"), default="both",
+                   help="grasps from the cloud's antipodal pairs, from the category's pinches, or both "
+                        "on the same scenes")
 
 
 def _scenario(seed: int, dishes: int):
