@@ -5,6 +5,7 @@ import pytest
 
 from ttp_drake.perception import fusion
 from ttp_drake.perception.fusion import Cloud, Intrinsics
+from ttp_drake.task import layout
 
 
 def look_at(p_WC, target):
@@ -65,16 +66,19 @@ def test_image_size_mismatch_is_an_error():
 
 def test_two_cameras_fuse_points_back_to_the_world():
     K = Intrinsics.from_fov_y(320, 240, math.radians(50))
-    # a coloured square patch on the counter, seen from two sides
-    cams = [fusion.CameraView(K, look_at(np.array(p), [0.2, 0.7, 0.45]))
-            for p in ([-0.4, 0.7, 1.3], [0.6, 1.4, 1.2])]
-    images = [render_patch(c.K, c.X_WC, 0.5, (0.15, 0.25), (0.65, 0.75), (200, 30, 30)) for c in cams]
+    # a coloured 10 cm square patch on the counter, seen from two sides
+    x, y = layout.COUNTER.center
+    z = layout.COUNTER_TOP_Z_M
+    cams = [fusion.CameraView(K, look_at(np.array([x, y, z]) + off, [x, y, z]))
+            for off in ([-0.6, 0.0, 0.85], [0.4, -0.7, 0.75])]
+    images = [render_patch(c.K, c.X_WC, z + 0.05, (x - 0.05, x + 0.05), (y - 0.05, y + 0.05),
+                           (200, 30, 30)) for c in cams]
     cloud = fusion.fuse(images, cams, voxel_m=0.004)
     assert len(cloud) > 100
     assert np.all(cloud.area == fusion.WORK_AREA_NAMES.index("counter"))
     # every fused point lies on the patch (a point and its voxel mean stay within a voxel)
-    assert np.abs(cloud.xyz[:, 2] - 0.5).max() < 1e-5
-    assert np.all(np.abs(cloud.xyz[:, 0] - 0.2) <= 0.0501) and np.all(np.abs(cloud.xyz[:, 1] - 0.7) <= 0.0501)
+    assert np.abs(cloud.xyz[:, 2] - (z + 0.05)).max() < 1e-5
+    assert np.all(np.abs(cloud.xyz[:, 0] - x) <= 0.0501) and np.all(np.abs(cloud.xyz[:, 1] - y) <= 0.0501)
     assert np.allclose(cloud.rgb, [200 / 255, 30 / 255, 30 / 255])
 
 
@@ -87,8 +91,6 @@ def test_crop_labels_each_work_area_and_drops_the_rest():
 
 
 def test_rack_crop_spans_the_travel():
-    from ttp_drake.task import layout
-
     top = fusion.work_areas()["top"]
     for out in (True, False):
         p = layout.rack_pose_W("top", out)[:3] + [0, 0, 0.05]
