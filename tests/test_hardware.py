@@ -10,6 +10,7 @@ import pytest
 from ttp_drake.errors import UserError
 from ttp_drake.hardware.config import SafetySettings
 from ttp_drake.hardware.franka import hand_command
+from ttp_drake.hardware.limits import FR3
 from ttp_drake.hardware.realsense import depth_to_image, image_to_depth_u16
 from ttp_drake.hardware.sim_server import clock_rate, franky_sim_process
 from ttp_drake.resources import HARDWARE_SCENARIO as HARDWARE_YAML
@@ -57,15 +58,9 @@ def franka_sim():
 
 
 def _software_cameras(scenario):
-    from ttp_drake.hardware.realsense import SoftwareCamera
+    from ttp_drake.hardware.realsense import software_cameras
 
-    cams = []
-    for c in scenario.cameras:
-        _color, depth = c.MakeCameras()
-        k = depth.core().intrinsics()
-        cams.append(SoftwareCamera(c.width, c.height, k.focal_x(), k.focal_y(), k.center_x(),
-                                   k.center_y()))
-    return cams
+    return software_cameras(scenario.cameras)
 
 
 def sim_station_at_rest():
@@ -219,7 +214,9 @@ def test_the_closed_loop_drives_the_hardware_station(franka_sim):
     simulator.AdvanceTo(ctx.get_time() + 5.0)
     plan = parts.controller.plan(parts.controller.GetMyContextFromRoot(ctx))
     q = parts.diagram.GetOutputPort("panda.position_measured").Eval(ctx)
-    goal = plan.waypoints[-1].q
-    assert np.max(np.abs(q - goal)) < 0.05, q - goal
+    # franky-sim 1.0.4 (libfranka 0.21) keeps the FR3's joint ranges: its joint 6 stops at
+    # 0.5445 rad, where the plan (the Panda's ranges, as the scenario says) goes to 0.467
+    goal = np.clip(plan.waypoints[-1].q, FR3.q_min, FR3.q_max)
+    assert np.max(np.abs(q - goal)) < 0.05, (q - goal, goal)
     dw = parts.diagram.GetOutputPort("dishwasher.state").Eval(ctx)[:3]
     assert dw == pytest.approx([layout.DISHWASHER.door_open_rad, layout.rack("top").travel_m, 0.0])

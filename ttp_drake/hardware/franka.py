@@ -285,15 +285,18 @@ class FrankaArmDriver(LeafSystem):
         self._target_now = q
         self._stream = self._stream[-2:] + [q]
         due = self._sent_at is None or self._robot_time - self._sent_at >= STREAM_INTERVAL_S
-        if self._sent is None or self._paused or (due and needs_new_target(self._sent, q, self._tolerance)):
-            dq = stream_velocity(self._stream, self._period, self._envelope.v_stream)
-            # aimed where the plan will be when the next one takes over (checked, as sent)
-            q_aim = self._envelope.check_position(q + dq * LOOKAHEAD_S)
+        dq = stream_velocity(self._stream, self._period, self._envelope.v_stream)
+        # aimed where the plan will be when the next one takes over; compared with what was
+        # sent, so a stream that came to rest ends with its own last target, not an aim past it
+        q_aim = q + dq * LOOKAHEAD_S
+        resend = due and needs_new_target(self._sent, q_aim, self._tolerance)
+        if self._sent is None or self._paused or resend:
+            q_aim = self._envelope.check_position(q_aim)  # checked as sent
             waypoint = franky.JointWaypoint(franky.JointState(q_aim, dq))
             self._robot.move(franky.JointWaypointMotion([waypoint], self._factors.stream,
                                                         return_when_finished=False),
                              asynchronous=True)
-            self._sent, self._paused, self._sent_at = q, False, self._robot_time
+            self._sent, self._paused, self._sent_at = q_aim, False, self._robot_time
 
     # --- stopping ---
 

@@ -162,6 +162,16 @@ class SoftwareCamera:
                 latest = frames
 
 
+def software_cameras(cameras) -> list[SoftwareCamera]:
+    """One software device per scenario camera (`CameraConfig`), with its intrinsics."""
+    out = []
+    for c in cameras:
+        _color, depth = c.MakeCameras()
+        k = depth.core().intrinsics()
+        out.append(SoftwareCamera(c.width, c.height, k.focal_x(), k.focal_y(), k.center_x(), k.center_y()))
+    return out
+
+
 class RealSenseCamera(LeafSystem):
     """Holds one RealSense's latest colour and depth images, sampled at `period_s`.
 
