@@ -25,7 +25,9 @@ from ttp_drake.task import layout
 W = motions.Waypoint
 OPEN_M = 0.08
 BAR_OPEN_M = 0.03  # the hand's opening around a 12 mm handle bar
-CARRY_CLEARANCE_M = 0.12  # a carried dish's bottom passes this far above the rack walls
+# A dish comes down onto its candidate from this far above it: its bottom passes 4 cm over
+# the tines, a rack's highest part.
+PLACE_ABOVE_M = layout.TINE_HEIGHT_M + 0.04
 PLACE_DROP_M = 0.01  # a placed dish is let go this far above its resting height
 # A rack is pulled out all but 5 mm of its travel: the back of the top rack is under the tub's
 # top edge until the rack is fully out.
@@ -149,7 +151,7 @@ def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str
     X_OG = _X_WO(pose_W).inverse() @ grasp.X_WG
     X_WO_t = place_X_WO(category_name, pose_W, grasp.X_WG, target_W, side, roll_rad)
     X_place = RigidTransform(X_WO_t.rotation(), X_WO_t.translation() + [0, 0, release_above_m]) @ X_OG
-    above_m = CARRY_CLEARANCE_M + 0.1
+    above_m = PLACE_ABOVE_M
     lift_z = max(grasp.X_WG.translation()[2], X_place.translation()[2]) + above_m
     X_lift = RigidTransform(grasp.X_WG.rotation(), [*grasp.X_WG.translation()[:2], lift_z])
     approach = place_approach(X_place, X_OG.inverse(), category_name, above_m)

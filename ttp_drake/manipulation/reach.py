@@ -236,7 +236,7 @@ def place_paths(category_name: str, cand: layout.Candidate) -> list[list[RigidTr
                 X_place = RigidTransform(X_WO_t.rotation(),
                                          X_WO_t.translation() + [0, 0, P.PLACE_DROP_M]) @ X_OG
                 out.append(P.place_approach(X_place, X_OG.inverse(), category_name,
-                                            P.CARRY_CLEARANCE_M + 0.1))
+                                            P.PLACE_ABOVE_M))
             except P.CannotExecute:
                 continue
     return out

@@ -110,7 +110,7 @@ DISHWASHER = DishwasherSpec(
 _RACK_DEPTH, _RACK_WIDTH = 0.50, 0.56
 _RACK_IN_X = DISHWASHER.front_x_m + 0.02 + _RACK_DEPTH / 2
 # Pulled out, a rack clears the tub entirely, so the hand can reach its back row from above.
-_RACK_TRAVEL = 0.52
+_RACK_TRAVEL = 0.58
 RACK_SPECS: dict[str, RackSpec] = {
     # The bottom rack's floor 5 cm above the open door's inner face; 29 cm of headroom under
     # the top rack for a big plate on edge (26 cm).
