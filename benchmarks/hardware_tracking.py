@@ -7,10 +7,12 @@ the rate franky-sim's clock keeps (`sim_server.clock_rate`: below 1 on a loaded 
 the arm meets the plan as a real arm meets a diagram in real time), and reports per plan the
 largest joint error of
   - `commanded`: franky's commanded position (q_d, what the streamed motions ask the
-    robot's joint controller for) against the plan at the same wall-clock instant, and
+    robot's joint controller for) against the plan at the same instant of the diagram, and
   - `measured`: the measured position against the plan (adds franky-sim's own joint servo
     lag, which a real Franka's controller does not have),
-and franky-sim's clock rate against the wall clock. Usage, from the repository root:
+and franky-sim's clock rate against the wall clock. franky-sim keeps the FR3's joint ranges
+(joint 6 from 0.5445 rad) where the plans use the Panda's: the plan is clipped to them.
+Usage, from the repository root:
 
     python benchmarks/hardware_tracking.py [--dynamics-factor F] [--json OUT]
 """
@@ -31,6 +33,7 @@ def run(dynamics_factor: float) -> dict:
     from pydrake.systems.framework import DiagramBuilder
 
     from ttp_drake.hardware.franka import connect, move_to
+    from ttp_drake.hardware.limits import FR3
     from ttp_drake.hardware.sim_server import clock_rate, franky_sim_process
     from ttp_drake.hardware.station import MakeHardwareStation, arm_driver, make_envelope
     from ttp_drake.manipulation import primitives as P
@@ -80,6 +83,9 @@ def run(dynamics_factor: float) -> dict:
             while ctx.get_time() < shifted[-1].t_s + 0.5:
                 sim.AdvanceTo(ctx.get_time() + 0.01)
                 plan_q, _ = motions.interpolate(shifted, ctx.get_time())
+                # franky-sim keeps the FR3's joint ranges (joint 6 from 0.5445 rad), the plans
+                # the Panda's: against what it can reach
+                plan_q = np.clip(plan_q, FR3.q_min, FR3.q_max)
                 st = robot.state
                 err_d.append(float(np.max(np.abs(np.asarray(st.q_d) - plan_q))))
                 err_q.append(float(np.max(np.abs(np.asarray(st.q) - plan_q))))
