@@ -245,6 +245,37 @@ def test_the_hardware_station_keeps_real_time_itself(franky_server):
     assert 0.95 < first < 1.5 and 0.45 < after < 0.8, (first, after)
 
 
+@pytest.mark.slow
+@pytest.mark.timeout(60)
+def test_a_diagram_that_stops_ticking_stops_the_arm(franky_server):
+    """Ctrl-C caught in a notebook leaves the arm driver unticked: its watchdog stops the arm
+    (it went on 0.685 rad over 4 s before)."""
+    sim, station, ctx, robot, driver, q0 = _moving_station(_arm_only_scenario())
+    _advance_ramp(sim, station, ctx, q0, 1.0)
+    assert np.max(np.abs(robot.current_joint_state.velocity)) > 0.1  # moving
+    q_stall = np.array(robot.current_joint_state.position)
+    time.sleep(driver._safety.watchdog_s)  # nobody advances the simulator
+    coasted, moved = _still(robot, q_stall)
+    assert coasted < 0.15 and moved < 1e-3, (coasted, moved)
+    assert driver.cause is None  # paused, not stopped: advancing again resumes the stream
+    _advance_ramp(sim, station, ctx, q0, 1.5)
+    assert np.max(np.abs(robot.current_joint_state.velocity)) > 0.05
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(60)
+def test_the_tracking_watchdog_stops_an_arm_left_behind(franky_server):
+    from ttp_drake.hardware.stopping import FrankaError
+
+    s = _arm_only_scenario()
+    s.driver.safety.tracking_error_rad = 0.01  # franky-sim lags a 0.2 rad/s ramp by more
+    sim, station, ctx, robot, driver, q0 = _moving_station(s)
+    with pytest.raises(FrankaError, match=r"joint 1 is 0\.0\d\d rad from its target \(tracking bound 0\.01"):
+        _advance_ramp(sim, station, ctx, q0, 2.0)
+    _, moved = _still(robot)
+    assert moved < 1e-3, moved
+
+
 CHILD = """
 import sys, numpy as np
 from pydrake.systems.analysis import Simulator

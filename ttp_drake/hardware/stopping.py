@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import atexit
 import signal
+import threading
 import weakref
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -96,7 +97,9 @@ def guarded() -> Iterator[None]:
         stop_all(f"{signal.Signals(signum).name} received")
         raise Interrupted(signum)
 
-    previous = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
+    # signal handlers belong to the main thread (elsewhere the driver's watchdog still stops)
+    main = threading.current_thread() is threading.main_thread()
+    previous = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)} if main else {}
     try:
         yield
     except Interrupted:
