@@ -1,6 +1,7 @@
 """The commands on a hardware scenario: `hardware check`, `simulate`, `diagram` (offline), and
 the hardware station's ports against the simulated station's: same names, sizes and types."""
 
+import dataclasses
 import json
 import os
 import subprocess
@@ -153,3 +154,31 @@ def test_simulate_runs_a_hardware_scenario_in_real_time_from_what_is_measured(fr
     assert report["dishes"] == [] and np.allclose(report["panda_q"], q_before, atol=2e-3)
     assert report["wall_s"] >= 0.95  # never faster than real time
     assert np.allclose(_robot_q(), q_before, atol=2e-3)  # held where it was
+
+
+def test_the_scenarios_calibrated_maps_reach_the_tokenizer(tmp_path):
+    """`perception.maps` (what `ttp-drake calibrate` wrote) is what the closed loop's and the
+    planning diagram's perception apply; a missing file is one line naming the field."""
+    from ttp_drake.errors import UserError
+    from ttp_drake.perception.real2sim import calibrate, load_points
+    from ttp_drake.planning import add_planner
+    from ttp_drake.scenario import load_scenario_string
+    from ttp_drake.task.policy import ExpertPolicy
+
+    hw = np.array([[0.1, 0.2], [0.6, 0.2], [0.1, 0.9], [0.6, 0.9]])
+    pts = tmp_path / "points.yaml"
+    pts.write_text(f"areas:\n  counter:\n    hw: {hw.tolist()}\n    sim: {(hw + [0.02, 0.0]).tolist()}\n")
+    maps_file = tmp_path / "maps.yaml"
+    calibrate(load_points(pts))[0].save(maps_file)
+    with pytest.raises(UserError, match=r"perception\.maps: '/no/such\.yaml': no such file"):
+        load_scenario_string("default:\n  perception: {maps: /no/such.yaml}\n")
+    scenario = load_scenario_string(f"default:\n  perception: {{maps: {maps_file}}}\n")
+    from pydrake.systems.framework import DiagramBuilder
+
+    from ttp_drake.station import MakeStation
+
+    builder = DiagramBuilder()
+    station = builder.AddNamedSystem("station", MakeStation(dataclasses.replace(scenario, cameras=[])))
+    perception, _ = add_planner(builder, station, scenario, ExpertPolicy(), None)
+    assert perception.tokenizer._maps.to_sim([0.3, 0.5, 0.5], "counter") == pytest.approx([0.32, 0.5, 0.5],
+                                                                                           abs=1e-6)

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
+from ttp_drake.perception.real2sim import Real2SimMaps
 from ttp_drake.scenario import Scenario
 from ttp_drake.station import MakeStation
 from ttp_drake.systems.perception import PerceptionSystems, add_perception
@@ -32,7 +33,8 @@ def add_planner(builder: DiagramBuilder, station, scenario: Scenario, policy: Po
                 ) -> tuple[PerceptionSystems, TtpPlanner]:
     """Adds perception and the planner after `station` (already in `builder`) and exports the
     decision ``timestep`` input and the ``decision`` and ``observation`` outputs."""
-    perception = add_perception(builder, station, scenario.cameras)
+    maps = Real2SimMaps.load(scenario.perception.maps) if scenario.perception.maps else None
+    perception = add_perception(builder, station, scenario.cameras, maps)
     planner = builder.AddSystem(TtpPlanner(policy, prompt))
     builder.Connect(perception.tokenizer.GetOutputPort("observation"), planner.GetInputPort("observation"))
     # One exported input feeds both: the tokens' timestep is the decision's index.

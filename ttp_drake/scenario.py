@@ -80,6 +80,13 @@ class PandaSettings:
 
 
 @dataclass
+class PerceptionSettings:
+    # Real-to-sim maps of the work areas (`ttp-drake calibrate --out`), relative to the working
+    # directory; empty: identity (the simulated station needs none).
+    maps: str = ""
+
+
+@dataclass
 class HardwareDriver:
     """Settings of the hardware station (`hardware: true`, see ttp_drake/hardware/)."""
 
@@ -111,6 +118,7 @@ class Scenario:
     )
     hardware: bool = False
     driver: HardwareDriver = field(default_factory=HardwareDriver)
+    perception: PerceptionSettings = field(default_factory=PerceptionSettings)
 
 
 def load_scenario(filename: str | Path | None = None, scenario_name: str = "default") -> Scenario:
@@ -234,6 +242,8 @@ def validate(s: Scenario, where: str) -> None:
     _check_plant(s.plant, where)
     if s.hardware:
         _check_driver(s.driver, len(s.cameras), where)
+    if s.perception.maps and not Path(s.perception.maps).is_file():
+        raise field_error(where, "perception.maps", s.perception.maps, "no such file")
     _check_physical(s, where)
 
 
