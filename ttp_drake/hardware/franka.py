@@ -15,7 +15,7 @@ own pacing.
 Faults are found at every period (10 ms): an exception of the motion thread
 (`poll_motion`), errors the robot reports, a robot state that stopped advancing (a frozen or
 killed connection, `safety.fault_timeout_s`), a measured velocity or tracking error outside
-the envelope. Each one stops every arm (`hardware.stopping`) and raises a one-line
+the envelope. Each one stops the arm with franky's stop motion and raises a one-line
 `FrankaError`. A watchdog thread stops the arm when the diagram has not ticked the driver for
 `safety.watchdog_s` (an exception elsewhere, Ctrl-C in a notebook); the next tick resumes.
 `recover()` (`recover_from_errors`) is only called when asked.
