@@ -34,19 +34,31 @@ def serve(hostname: str = "127.0.0.1") -> None:
                 pass
 
 
-@contextmanager
-def franky_sim_process():
-    """A franky-sim server process on 127.0.0.1 for the duration of the block."""
+def _start() -> tuple[subprocess.Popen | None, str]:
     proc = subprocess.Popen([sys.executable, "-m", "ttp_drake.hardware.sim_server"],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    last = ""
+    for line in proc.stdout:
+        if READY in line:
+            return proc, ""
+        last = line.strip() or last
+    proc.wait(10)
+    return None, last
+
+
+@contextmanager
+def franky_sim_process(wait_busy_s: float = 60.0):
+    """A franky-sim server process on 127.0.0.1 for the duration of the block. While another
+    one serves there (another test run on a shared machine), it tries again for `wait_busy_s`."""
+    t_end = time.monotonic() + wait_busy_s
+    while True:
+        proc, why = _start()
+        if proc is not None or "available hostname" not in why or time.monotonic() > t_end:
+            break
+        time.sleep(1.0)
+    if proc is None:
+        raise RuntimeError(f"franky-sim did not start: {why}")
     try:
-        last = ""
-        for line in proc.stdout:
-            if READY in line:
-                break
-            last = line.strip() or last
-        else:  # e.g. another franky-sim already serves 127.0.0.1
-            raise RuntimeError(f"franky-sim did not start: {last}")
         yield proc
     finally:
         if proc.poll() is None:
