@@ -260,10 +260,12 @@ def move_rack(model, q_start, t0_s: float, rack_name: str, out_now_m: float, out
     # Seeded from the home posture, not from wherever the arm is: from there the whole slide
     # stays on one branch of the arm's IK (near the base, other branches run out of reach).
     # A handle close to the base (a rack already part out) leaves less room to come in from.
+    # The grip first, then the way in from its posture: one IK branch for both.
+    q_grip = _ik(model, X_grip, panda.HOME_Q, f"{rack_name} rack handle")
     for reach_m in HANDLE_REACHES_M:
         X_pre = RigidTransform(R, grip - reach_m * approach)
         try:
-            qa = _ik(model, X_pre, panda.HOME_Q, f"{rack_name} rack handle")
+            qa = _ik(model, X_pre, q_grip, f"{rack_name} rack handle")
             break
         except CannotExecute:
             if reach_m == HANDLE_REACHES_M[-1]:

@@ -47,6 +47,19 @@ def facing(postures, p_W) -> list[np.ndarray]:
     return out
 
 
+def swivelled(postures) -> list[np.ndarray]:
+    """The postures with the elbow swung round (joint 3, and joint 1 to keep the hand near
+    where it was): seeds for solutions whose elbow keeps clear of what the first ones hit."""
+    out = []
+    for q in postures:
+        for dq3, dq1 in ((1.2, 0.5), (-1.2, -0.5), (0.6, 0.5), (-0.6, -0.5)):
+            s = np.array(q, float)
+            s[2] = float(np.clip(s[2] + dq3, panda.Q_MIN[2], panda.Q_MAX[2]))
+            s[0] = float(np.clip(s[0] + dq1, panda.Q_MIN[0], panda.Q_MAX[0]))
+            out.append(s)
+    return out
+
+
 MAX_PATH_STEP_RAD = 0.5  # joints between two points of a dense straight path (2 cm apart)
 
 
@@ -125,7 +138,10 @@ def _solve_ik(model: ArmModel, X_WG: RigidTransform, q_seed, pos_tol_m: float, r
     # The solver is local: if the seed fails, try again from the home pose and from a few
     # postures around it, each also turned (joint 1) to face the target (still preferring
     # joints near the seed through the cost).
-    for start in (seed[arm_idx], *RESTARTS, *facing(RESTARTS, X_WG.translation())):
+    starts = [seed[arm_idx], *RESTARTS, *facing(RESTARTS, X_WG.translation())]
+    if model.clear is not None:  # the elbow swung round: postures that keep clear of the kitchen
+        starts += swivelled(facing(RESTARTS, X_WG.translation()))
+    for start in starts:
         guess = seed.copy()
         guess[arm_idx] = start
         prog.SetInitialGuess(q_var, guess)
