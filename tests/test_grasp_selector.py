@@ -257,7 +257,7 @@ def test_the_pinch_sampler_proposes_the_category_pinches():
 
 def test_the_pre_grasp_lies_back_along_the_approach_axis():
     R = RotationMatrix(A.approach_frame(np.array([1.0, 0.0, -0.4])))
-    g = GS.Grasp(RigidTransform(R, [0.3, 0.5, 0.5]), np.zeros(7), np.zeros(7), 0.08)
+    g = GS.Grasp(RigidTransform(R, [0.3, 0.5, 0.5]), np.zeros(7), np.zeros(7))
     d = g.X_WPre.translation() - g.X_WG.translation()
     assert d == pytest.approx(-PRE_GRASP_M * R.matrix()[:, 2])
 

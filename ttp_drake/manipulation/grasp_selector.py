@@ -163,14 +163,14 @@ class GraspSelector:
         options.sort(key=lambda X: _angle(X.rotation(), R_now))
         for X in options:
             try:
-                q_pre = motions.solve_ik(self.model, Grasp(X, q_seed, q_seed, 0.0).X_WPre, q_seed)
+                q_pre = motions.solve_ik(self.model, Grasp(X, q_seed, q_seed).X_WPre, q_seed)
                 X = _as_reached(X, motions.tcp_pose(self.model, q_pre))
                 q = motions.solve_ik(self.model, X, q_pre)
             except motions.IkFailed:
                 continue
             if _angle(motions.tcp_pose(self.model, q).rotation(), X.rotation()) > 0.1:
                 continue  # solved for the hand turned the other way: the descent would turn it
-            return Grasp(X, q, q_pre, self.config.width_m, c.sampler)
+            return Grasp(X, q, q_pre, c.sampler)
         return None
 
 

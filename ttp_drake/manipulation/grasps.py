@@ -35,7 +35,6 @@ class Grasp:
     X_WG: RigidTransform  # the hand's TCP at the pinch
     q: np.ndarray  # arm joints at the pinch
     q_pre: np.ndarray  # arm joints at the pre-grasp, PRE_GRASP_M back along the approach axis
-    width_m: float  # how wide the hand opens for the approach
     sampler: str = "pinch"  # which sampler proposed it
 
     @property
@@ -128,7 +127,7 @@ def select_grasps(model: motions.ArmModel, category_name: str, pose_W: Sequence[
             q = motions.solve_ik(model, X, q_pre)
         except motions.IkFailed:
             continue
-        found.append(Grasp(X, q, q_pre, 0.08))
+        found.append(Grasp(X, q, q_pre))
     found.sort(key=lambda g: float(np.linalg.norm(g.q_pre - np.asarray(q_seed))))
     return found[:top_k]
 
