@@ -196,9 +196,10 @@ def test_points_in_the_hand_and_on_its_way_in():
     between = X @ np.array([0.0, 0.0, 0.0])
     in_pad = X @ np.array([0.0, 0.042, -0.01])
     in_palm = X @ np.array([0.0, 0.05, -0.07])
-    above = X @ np.array([0.0, 0.042, -0.12])  # where the left pad passes on the way down
-    hit = H.points_in_hand(X, np.array([between, in_pad, in_palm, above]))
-    assert hit.tolist() == [False, True, True, False]
+    above = X @ np.array([0.0, 0.055, -0.12])  # where the left finger passes on the way down
+    by_flange = X @ np.array([0.04, 0.0, -0.15])  # beside the palm, at the last link's flange
+    hit = H.points_in_hand(X, np.array([between, in_pad, in_palm, above, by_flange]))
+    assert hit.tolist() == [False, True, True, False, True]
     assert H.points_in_hand(X, np.array([above]), approach_m=PRE_GRASP_M).tolist() == [True]
 
 

@@ -9,7 +9,9 @@ dish to the sink, by contact only; then the cameras look again.
 
 Per dish: `sink` (it fell into the sink's basin), `missed` (still on the counter), `dropped`
 (elsewhere: the floor, another place), `no_grasp` (no candidate passed the filters), or
-`cannot_execute` (the primitive found no motion). The outcome is read from the plant's
+`cannot_execute` (the primitive found no motion for any of the grasps returned: they are
+tried in order, as the closed loop does). `disturbed` counts the other dishes (not those in
+the sink already) a pick moved more than 2 cm: knocked by the hand. The outcome is read from the plant's
 ground truth (the report's only use of it). `select_ms` is the median time of one selection
 (sampling, filters, IK).
 """
@@ -23,6 +25,7 @@ import numpy as np
 from ttp_drake.cli_types import COUNT, SEED, int_in
 
 SAMPLERS = ("antipodal", "pinch")
+DISTURBED_M = 0.02  # another dish moved this far by a pick was disturbed
 
 
 def add_arguments(p) -> None:
@@ -125,17 +128,26 @@ def run_scene(seed: int, dishes: int, sampler_name: str) -> list[dict]:
         if not grasps:
             rows.append({**row, "outcome": "no_grasp"})
             continue
-        try:
-            plan = P.pick_and_drop_in_sink(model, q, ctx.get_time(), grasps[0], od.category, od.pose_W)
-        except P.CannotExecute as e:
-            rows.append({**row, "outcome": "cannot_execute", "reason": str(e)})
+        plan, why = None, ""
+        for g in grasps:  # as the closed loop does: the first grasp the primitive can carry out
+            try:
+                plan = P.pick_and_drop_in_sink(model, q, ctx.get_time(), g, od.category, od.pose_W)
+                break
+            except P.CannotExecute as e:
+                why = str(e)
+        if plan is None:
+            rows.append({**row, "outcome": "cannot_execute", "reason": why})
             continue
         play(sim, station, plan)
         sim.AdvanceTo(ctx.get_time() + 1.0)
-        p = dish_poses(station, ctx)[name].translation()
+        after = dish_poses(station, ctx)
+        p = after[name].translation()
         where = where_is(p)
         outcome = "sink" if in_sink(p) else "missed" if where == "counter" else "dropped"
-        rows.append({**row, "outcome": outcome, "ended_in": where})
+        moved = sum(float(np.linalg.norm(after[n].translation() - truth[n].translation())) > DISTURBED_M
+                    for n in truth if n != name and not in_sink(truth[n].translation()))
+        rows.append({**row, "outcome": outcome, "ended_in": where, "grasp_index": grasps.index(g),
+                     "disturbed": int(moved)})
     return rows
 
 
@@ -163,6 +175,7 @@ def summary(rows: list[dict], sampler_name: str) -> dict:
         out[f"{sampler_name}_{outcome}"] = sum(r["outcome"] == outcome for r in mine)
     out[f"{sampler_name}_success_rate"] = out[f"{sampler_name}_sink"] / n if n else 0.0
     out[f"{sampler_name}_select_ms"] = float(np.median([r["select_ms"] for r in mine])) if n else 0.0
+    out[f"{sampler_name}_disturbed"] = sum(r.get("disturbed", 0) for r in mine)
     return out
 
 

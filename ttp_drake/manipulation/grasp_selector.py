@@ -13,7 +13,9 @@ the pre-grasp on its approach axis. Here:
    hold none of the scene cloud's points (the dish's own and its neighbours'; the support's
    are the plant's counter), no point but the dish's may lie between its pads, and it must
    keep clear of the kitchen and the dishwasher (`hand_collision.StaticScene`, the door and
-   racks where they were measured).
+   racks where they were measured). Each candidate is first settled along its approach
+   axis: the deepest of a few offsets where it is clear (more pad on the dish), or lifted a
+   little off what a fingertip would touch.
 4. A dish stood on edge where it goes must be held where the place turns it
    (`primitives.place_X_WO`: a tray by a short wall) from above (`on_edge_min_top_down`).
 5. IK for the pre-grasp (seeded from where the arm is) and then the grasp (seeded from the
@@ -326,11 +328,16 @@ def select_grasp(model: motions.ArmModel, perceived, ref: int, cloud, q_now, dis
                  action_rack: str | None = None, selector: GraspSelector | None = None) -> list[Grasp]:
     """Grasps on the perceived dish `ref`, best first, for the closed loop at decision time.
 
-    perceived: the ``observation`` output (`Perceived`); cloud: `PointCloudFusion`'s ``cloud``
-    evaluated in the same context (its `Detection.indices` index it); q_now: the arm's
-    measured joints (IK seed); dishwasher_q: ``dishwasher.state`` (door, top, bottom);
-    action_rack: the rack the dish goes to (None for the sink), so plates and trays get a
-    grasp the place can stand on edge. [] when no candidate passes (the caller reports it)."""
+    perceived: the Tokenizer's ``observation`` output (`Perceived`), unmasked (its detections
+    and left-out detections are every object seen, so no other dish's points count as this
+    one's); cloud: `PointCloudFusion`'s ``cloud`` evaluated in the same context (its
+    `Detection.indices` index it; ``point_cloud``'s points are the same, in the same order);
+    q_now: the arm's measured joints (IK seed); dishwasher_q: ``dishwasher.state`` (door, top,
+    bottom first); action_rack: the rack the dish goes to (None for the sink), so plates and
+    trays get a grasp the place can stand on edge. Each grasp's q and q_pre reach X_WG and
+    X_WPre (the pre-grasp, `PRE_GRASP_M` back along the approach axis); width_m is the opening
+    the collision checks used. [] when no candidate passes (the caller reports it; `selector.
+    stats` says how many each filter took out)."""
     selector = selector or GraspSelector(model)
     return selector.select(request_from_perception(perceived, ref, cloud, dishwasher_q,
                                                    action_rack=action_rack), q_now)

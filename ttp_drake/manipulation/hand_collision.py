@@ -3,7 +3,7 @@ scene: of the points a camera sees and of the kitchen's static geometry.
 
 The hand is what `scene.panda` builds, as boxes in the TCP frame G (z: approach, y: closing):
 the palm and, on each side, a finger's root and pad with the pads' inner faces `width_m / 2`
-from the TCP. Two checks:
+from the TCP, and the flange of the arm's last link above the palm. Two checks:
 
 - against a point cloud (`points_in_hand`): points inside a box inflated by a margin, the
   boxes stretched back along -z by the approach so the whole descent is covered;
@@ -42,9 +42,19 @@ class HandBox:
 
 @cache
 def hand_boxes_G(width_m: float = OPEN_M) -> tuple[HandBox, ...]:
-    """The palm and both fingers' boxes (root and pad) in the TCP frame, fingers `width_m` apart."""
+    """The palm and both fingers' boxes (root and pad) in the TCP frame, fingers `width_m`
+    apart, and the box around the last link's flange cylinder above the palm (wider than the
+    palm: grasping a low dish, it passes at a tall neighbour's rim)."""
     out = []
     z_hand = -panda.TCP_M  # the hand frame's origin in G
+    for p in panda.link_parts(7):
+        if p.shape == "cylinder" and not any(p.rpy):  # along the flange's axis, the hand's z
+            r, length = p.size
+            # link 7's frame lies FLANGE_M behind the hand's (the hand's turn about z leaves a
+            # cylinder's bounding box as it is)
+            z = p.xyz[2] - panda.FLANGE_M + z_hand
+            out.append(HandBox(f"link7_{p.name}", np.array([p.xyz[0], p.xyz[1], z]),
+                               np.array([r, r, length / 2])))
     for p in panda.hand_parts():
         if p.shape == "box":
             c = np.array([p.xyz[0], p.xyz[1], p.xyz[2] + z_hand])

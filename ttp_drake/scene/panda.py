@@ -111,6 +111,11 @@ def _link_parts() -> list[list[Part]]:
     ]
 
 
+def link_parts(i: int) -> list[Part]:
+    """The collision primitives of link i (0: the base, 7: the last, holding the flange) in its frame."""
+    return _link_parts()[i]
+
+
 def hand_parts() -> list[Part]:
     return [
         Part("palm", "box", (0.05, 0.20, PALM_HEIGHT_M - 0.01), (0, 0, 0.01 + (PALM_HEIGHT_M - 0.01) / 2),
