@@ -55,7 +55,7 @@ class Workcell:
     def __init__(self):
         from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
 
-        from ttp_drake.scene.models import model_path
+        from ttp_drake.resources import model_path
 
         self.model = motions.arm_model()
         b = RobotDiagramBuilder(time_step=0.0)

@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 from ttp_drake.io import write_text_atomic
-from ttp_drake.resources import MODELS_DIR, model_path  # noqa: F401  (model_path: callers move to resources)
+from ttp_drake.resources import MODELS_DIR
 from ttp_drake.task.categories import CATEGORY_NAMES
 
 

@@ -17,7 +17,7 @@ from functools import cache
 
 import numpy as np
 
-from ttp_drake.task.categories import CATEGORY_NAMES, category
+from ttp_drake.task.categories import category
 
 RACKS: tuple[str, ...] = ("top", "bottom")
 # Plates and trays stand on edge (their face normal along the rack's y axis); cups, glasses
@@ -264,7 +264,3 @@ def sink_pose_W() -> np.ndarray:
 # Token extents of the dishwasher's parts, so the planner can tell them from dishes.
 DOOR_EXTENTS_M = (DISHWASHER.door_thickness_m, DISHWASHER.width_m, DISHWASHER.door_length_m)
 RACK_EXTENTS_M = (_RACK_DEPTH, _RACK_WIDTH, 0.06)
-
-
-def all_candidates() -> dict[tuple[str, str], tuple[Candidate, ...]]:
-    return {(r, c): candidates(r, c) for r in RACKS for c in CATEGORY_NAMES}
