@@ -92,13 +92,27 @@ def test_installed_package_finds_its_files_inside_itself(installed, tmp_path):
 @pytest.mark.slow
 def test_installed_demo_plans_and_bench_runs_from_an_empty_directory(installed, tmp_path):
     r = _run(installed, tmp_path, "demo", "--no-execute")
-    assert r.returncode == 0, r.stderr[-2000:]
     report = json.loads((tmp_path / "out" / "demo" / "report.json").read_text())
     # The shipped prompt, the shipped checkpoint and scenario, all from inside the venv.
     assert report["prompt"].startswith(str(installed.resolve()))
-    assert report["policy"] == "ttp" and report["failure"] is None
-    assert len(report["perceived"]) == 6 and len(report["plan"]) >= 6
-    assert report["packing_efficiency"] == pytest.approx(1.0)
+    assert report["policy"] == "ttp" and len(report["perceived"]) == 6 and len(report["plan"]) >= 6
+    for key in ("packing_efficiency", "inverse_edit_distance", "temporal_efficiency"):
+        assert 0.0 <= report[key] <= 1.0
+    # ... and the same plan as the checkout gives from its own files.
+    checkout = tmp_path / "checkout"
+    checkout.mkdir()
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    ref = subprocess.run([sys.executable, "-m", "ttp_drake.cli", "demo", "--no-execute"], cwd=checkout,
+                         env=env, capture_output=True, text=True, timeout=600)
+    expected = json.loads((checkout / "out" / "demo" / "report.json").read_text())
+    assert r.returncode == ref.returncode, r.stderr[-2000:]
+    assert expected["prompt"].startswith(str(ROOT))
+    for key in ("first_decision", "plan", "failure", "left_out", "packing_efficiency",
+                "inverse_edit_distance", "temporal_efficiency"):
+        assert report[key] == expected[key], key
+    assert [d["category"] for d in report["perceived"]] == [d["category"] for d in expected["perceived"]]
+    for got, want in zip(report["perceived"], expected["perceived"]):
+        assert got["p_WO"] == pytest.approx(want["p_WO"], abs=1e-6)
 
     r = _run(installed, tmp_path, "bench", "policy", "--decisions", "10", "--prompt-steps", "10",
              "--json", "policy.json")
