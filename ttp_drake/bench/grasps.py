@@ -7,13 +7,14 @@ perceived counter dishes one at a time (nearest the arm's base first) `select_gr
 grasp (the sampler alone: no fall-back to the other) and `pick_and_drop_in_sink` carries the
 dish to the sink, by contact only; then the cameras look again.
 
-Per dish: `sink` (it fell into the sink's basin), `missed` (still on the counter), `dropped`
-(elsewhere: the floor, another place), `no_grasp` (no candidate passed the filters), or
-`cannot_execute` (the primitive found no motion for any of the grasps returned: they are
-tried in order, as the closed loop does). `disturbed` counts the other dishes (not those in
-the sink already) a pick moved more than 2 cm: knocked by the hand. The outcome is read from the plant's
-ground truth (the report's only use of it). `select_ms` is the median time of one selection
-(sampling, filters, IK).
+Per pick: `sink` (it fell into the sink's basin), `missed` (within 3 cm of where it was),
+`dropped` (elsewhere: the counter, the floor; seen there, it is tried again), `no_grasp` (no
+candidate passed the filters), or `cannot_execute` (the primitive found no motion for any of
+the grasps returned: they are tried in order, as the closed loop does). `disturbed` counts
+the other dishes (not those in the sink already) a pick moved more than 2 cm: knocked by the
+arm or the hand. Per scene: how many of its dishes ended in the sink (`success_rate`). Both
+are read from the plant's ground truth (the report's only use of it). `select_ms` is the
+median time of one selection (sampling, filters, IK).
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ from ttp_drake.cli_types import COUNT, SEED, int_in
 
 SAMPLERS = ("antipodal", "pinch")
 DISTURBED_M = 0.02  # another dish moved this far by a pick was disturbed
+MISSED_M = 0.03  # a picked dish this close to where it was is a missed grasp
 
 
 def add_arguments(p) -> None:
@@ -92,7 +94,8 @@ def play(sim, station, plan: list, dt_s: float = 0.01) -> None:
 
 
 def run_scene(seed: int, dishes: int, sampler_name: str) -> list[dict]:
-    """One scene with one sampler: a row per dish picked (see the module docstring)."""
+    """One scene with one sampler: a row per pick tried (see the module docstring), and a last
+    row (`outcome` "scene") with how many of the scene's dishes ended in the sink."""
     from ttp_drake.closed_loop import where_is
     from ttp_drake.manipulation import grasp_selector as GS
     from ttp_drake.manipulation import primitives as P
@@ -109,7 +112,7 @@ def run_scene(seed: int, dishes: int, sampler_name: str) -> list[dict]:
     selector = GS.GraspSelector(model, [sampler])
     base = np.asarray(layout.ROBOT_BASE_XYZ_M[:2])
     rows, tried = [], set()
-    for _ in range(dishes):
+    for _ in range(2 * dishes):  # a dish moved by a pick that failed is seen, and tried, again
         perceived, cloud, q, dw = look(sim, station, perception)
         left = [od for od in perceived.observation.dishes
                 if od.on_counter and _key(od) not in tried]
@@ -143,11 +146,15 @@ def run_scene(seed: int, dishes: int, sampler_name: str) -> list[dict]:
         after = dish_poses(station, ctx)
         p = after[name].translation()
         where = where_is(p)
-        outcome = "sink" if in_sink(p) else "missed" if where == "counter" else "dropped"
+        stayed = float(np.linalg.norm(p - truth[name].translation())) < MISSED_M
+        outcome = "sink" if in_sink(p) else "missed" if stayed else "dropped"
         moved = sum(float(np.linalg.norm(after[n].translation() - truth[n].translation())) > DISTURBED_M
                     for n in truth if n != name and not in_sink(truth[n].translation()))
         rows.append({**row, "outcome": outcome, "ended_in": where, "grasp_index": grasps.index(g),
                      "disturbed": int(moved)})
+    final = dish_poses(station, ctx)
+    rows.append({"scene_seed": seed, "sampler": sampler_name, "outcome": "scene", "dishes": len(final),
+                 "in_sink": sum(in_sink(X.translation()) for X in final.values())})
     return rows
 
 
@@ -168,14 +175,18 @@ def _key(od) -> tuple:
 
 
 def summary(rows: list[dict], sampler_name: str) -> dict:
-    mine = [r for r in rows if r["sampler"] == sampler_name]
-    n = len(mine)
-    out = {f"{sampler_name}_dishes": n}
+    """Per sampler: the scenes' dishes and how many ended in the sink (success rate), and
+    the picks tried by outcome."""
+    scenes = [r for r in rows if r["sampler"] == sampler_name and r["outcome"] == "scene"]
+    picks = [r for r in rows if r["sampler"] == sampler_name and r["outcome"] != "scene"]
+    dishes = sum(r["dishes"] for r in scenes)
+    out = {f"{sampler_name}_dishes": dishes, f"{sampler_name}_in_sink": sum(r["in_sink"] for r in scenes),
+           f"{sampler_name}_picks": len(picks)}
+    out[f"{sampler_name}_success_rate"] = out[f"{sampler_name}_in_sink"] / dishes if dishes else 0.0
     for outcome in ("sink", "missed", "dropped", "no_grasp", "cannot_execute"):
-        out[f"{sampler_name}_{outcome}"] = sum(r["outcome"] == outcome for r in mine)
-    out[f"{sampler_name}_success_rate"] = out[f"{sampler_name}_sink"] / n if n else 0.0
-    out[f"{sampler_name}_select_ms"] = float(np.median([r["select_ms"] for r in mine])) if n else 0.0
-    out[f"{sampler_name}_disturbed"] = sum(r.get("disturbed", 0) for r in mine)
+        out[f"{sampler_name}_picks_{outcome}"] = sum(r["outcome"] == outcome for r in picks)
+    out[f"{sampler_name}_select_ms"] = float(np.median([r["select_ms"] for r in picks])) if picks else 0.0
+    out[f"{sampler_name}_disturbed"] = sum(r.get("disturbed", 0) for r in picks)
     return out
 
 

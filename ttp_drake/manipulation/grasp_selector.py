@@ -335,9 +335,10 @@ def select_grasp(model: motions.ArmModel, perceived, ref: int, cloud, q_now, dis
     q_now: the arm's measured joints (IK seed); dishwasher_q: ``dishwasher.state`` (door, top,
     bottom first); action_rack: the rack the dish goes to (None for the sink), so plates and
     trays get a grasp the place can stand on edge. Each grasp's q and q_pre reach X_WG and
-    X_WPre (the pre-grasp, `PRE_GRASP_M` back along the approach axis); width_m is the opening
-    the collision checks used. [] when no candidate passes (the caller reports it; `selector.
-    stats` says how many each filter took out)."""
+    X_WPre (the pre-grasp, `PRE_GRASP_M` back along the approach axis); the collision checks
+    assume the hand approaches fully open (`SelectorConfig.width_m`, as the primitives do).
+    [] when no candidate passes (the caller reports it; `selector.stats` says how many each
+    filter took out)."""
     selector = selector or GraspSelector(model)
     return selector.select(request_from_perception(perceived, ref, cloud, dishwasher_q,
                                                    action_rack=action_rack), q_now)
