@@ -529,3 +529,54 @@ def test_bench_grasps_counts_outcomes_per_sampler():
               s["antipodal_picks_missed"], s["antipodal_picks_no_grasp"])
     assert counts == (3, 2, 4, 2, 1, 1)
     assert s["antipodal_success_rate"] == pytest.approx(2 / 3) and s["antipodal_select_ms"] == 150.0
+
+
+@pytest.mark.slow
+def test_grasp_selector_system_grasps_the_dish_the_planner_picks():
+    """In the perception-to-decision diagram: the fused cloud, the observation and the
+    decision in, the grasps on the decided dish out, computed once per decision; a toggle
+    has none."""
+    from pydrake.systems.framework import DiagramBuilder
+
+    from ttp_drake.planning import add_planner
+    from ttp_drake.scenario import DishwasherInit, load_scenario, replace
+    from ttp_drake.station import MakeStation, fix_commands
+    from ttp_drake.systems.grasp_selector import GraspSelectorSystem
+    from ttp_drake.task import preferences
+    from ttp_drake.task.policy import ExpertPolicy, prompt_from_steps
+    from ttp_drake.task.session import record_expert
+
+    pref = preferences.make("top", ["small_bowl", "glass", "cup"],
+                            ["big_bowl", "tray", "big_plate", "small_plate"])
+    rng = np.random.default_rng(0)
+    s = record_expert(random_scene(rng, 8), pref, "full", rng)
+    prompt = prompt_from_steps([st.state for st in s.steps], s.actions, pref)
+    for door, dish_expected in ((0.0, False), (layout.DISHWASHER.door_open_rad, True)):
+        top_out = DishwasherInit(door_rad=door, top_rack_m=layout.rack("top").travel_m if door else 0.0)
+        sc = replace(load_scenario(), dishwasher=top_out)
+        b = DiagramBuilder()
+        station = b.AddNamedSystem("station", MakeStation(sc))
+        perception, planner = add_planner(b, station, sc, ExpertPolicy(), prompt)
+        gs = b.AddSystem(GraspSelectorSystem())
+        b.Connect(perception.fusion.GetOutputPort("point_cloud"), gs.GetInputPort("point_cloud"))
+        b.Connect(perception.tokenizer.GetOutputPort("observation"), gs.GetInputPort("observation"))
+        b.Connect(planner.GetOutputPort("decision"), gs.GetInputPort("decision"))
+        for name in ("dishwasher.state", "panda.position_measured"):
+            b.Connect(station.GetOutputPort(name), gs.GetInputPort(name))
+        d = b.Build()
+        ctx = d.CreateDefaultContext()
+        fix_commands(station, station.GetMyContextFromRoot(ctx), sc)
+        d.GetInputPort("timestep").FixValue(ctx, [0])
+        gctx = gs.GetMyContextFromRoot(ctx)
+        grasps = gs.GetOutputPort("grasps").Eval(gctx)
+        action = d.GetOutputPort("decision").Eval(ctx).action
+        assert (action.kind != "toggle") == dish_expected, action
+        if not dish_expected:
+            assert grasps == [] and gs.calls == 0
+            continue
+        od = next(o for o in d.GetOutputPort("observation").Eval(ctx).observation.dishes
+                  if o.ref == int(action.target))
+        r = max(category(od.category).half_extents_m[:2])
+        assert grasps and np.linalg.norm(grasps[0].X_WG.translation()[:2] - od.pose_W[:2]) < r + 0.01
+        gs.GetOutputPort("grasps").Eval(gctx)
+        assert gs.calls == 1, "computed once per decision"
