@@ -8,7 +8,6 @@ from pydrake.systems.analysis import Simulator
 from ttp_drake.closed_loop import MakeClosedLoopDiagram, run_episode
 from ttp_drake.scenario import load_scenario
 from ttp_drake.station import station_dishes
-from ttp_drake.task import layout
 from ttp_drake.task.policy import ExpertPolicy, prompt_from_steps
 from ttp_drake.task.preferences import Preference
 from ttp_drake.task.scenes import random_scene
@@ -24,12 +23,9 @@ def _prompt(pref):
 def test_the_arm_loads_a_cup_and_drops_a_glass_in_the_sink():
     """Expert decisions on what the cameras see, carried out by the arm: the door opened by its
     handle, the top rack pulled out, the cup pinched and set down at its candidate, the glass
-    (in neither list) dropped in the sink, the rack pushed back in. Each step is checked from
-    what is measured; a cup placement the cameras do not see at its candidate is reported as
-    failed (not "done") and retried. Closing the flat door is still out of reach, and is
-    reported as the episode's failure. In the workcell beside the dishwasher the cup lands
-    5-11 cm from its candidate (measured; not yet within the 2 cm the old layout gave), so
-    where it ends is asserted only against what the step reported."""
+    (in neither list) dropped in the sink, the rack pushed back in and the door lifted by its
+    handle and pushed shut. Each step is checked from what is measured; a step reported done
+    is one the ground truth agrees with."""
     s = load_scenario()
     s.dishes = [d for d in s.dishes if d.category in ("cup", "glass")]
     pref = Preference("cups-only", "top", ("cup",), ("big_bowl",))
@@ -40,8 +36,8 @@ def test_the_arm_loads_a_cup_and_drops_a_glass_in_the_sink():
     done = [st.primitive.split(" (")[0] for st in rep.steps if st.ok]
     assert done[:2] == ["open door", "pull out the top rack"], done
     assert "glass to the sink" in done
-    assert done[-1] == "push in the top rack"
-    assert "closing the door" in rep.failure and not rep.complete
+    assert "push in the top rack" in done and done[-1] == "close door"
+    assert rep.complete and rep.failure is None and rep.door_closed, rep.failure
     names = {d.category: d.name for d in station_dishes(parts.station)}
     cup_steps = [st for st in rep.steps if st.primitive.startswith("cup")]
     assert cup_steps, rep.steps
@@ -55,4 +51,50 @@ def test_the_arm_loads_a_cup_and_drops_a_glass_in_the_sink():
     assert dropped.ended_in == "sink" and rep.where[names["glass"]] == "sink", rep.steps
     dw = parts.diagram.GetOutputPort("dishwasher.state").Eval(ctx)
     assert dw[1] == pytest.approx(0.0, abs=0.02), "the top rack was pushed in"
-    assert dw[0] == pytest.approx(layout.DISHWASHER.door_open_rad, abs=0.05)
+    assert dw[0] == pytest.approx(0.0, abs=0.05), "the door was shut"
+    # Final poses, after the push-in and the door: the cup stayed in the top rack.
+    assert rep.where[names["cup"]] == "top", rep.where
+
+
+_EPISODE = """
+import json, sys
+import numpy as np
+from pydrake.systems.analysis import Simulator
+from ttp_drake.closed_loop import MakeClosedLoopDiagram, run_episode
+from ttp_drake.scenario import load_scenario
+from ttp_drake.station import dish_poses
+from ttp_drake.task.policy import ExpertPolicy, prompt_from_steps
+from ttp_drake.task.preferences import Preference
+from ttp_drake.task.scenes import random_scene
+from ttp_drake.task.session import record_expert
+
+s = load_scenario()
+s.dishes = [d for d in s.dishes if d.category in ("cup", "glass")]
+pref = Preference("cups-only", "top", ("cup",), ("big_bowl",))
+demo = record_expert(random_scene(np.random.default_rng(0), 8), pref, "full", np.random.default_rng(0))
+prompt = prompt_from_steps([x.state for x in demo.steps], demo.actions, pref)
+parts = MakeClosedLoopDiagram(s, ExpertPolicy(), prompt)
+sim = Simulator(parts.diagram)
+rep = run_episode(parts, sim, max_steps=4)
+poses = {n: X.translation().tolist() for n, X in dish_poses(parts.station, sim.get_context()).items()}
+json.dump({"poses": poses, "steps": [st.primitive for st in rep.steps]}, sys.stdout)
+"""
+
+
+@pytest.mark.slow
+def test_the_same_episode_ends_the_same_in_two_processes():
+    """Scenario, prompt and seed fixed: two separate processes end with the same dish poses
+    (within 1 mm) after the same steps (perception, IK, collision checks and physics are all
+    repeatable)."""
+    import json
+    import subprocess
+    import sys
+
+    runs = [subprocess.Popen([sys.executable, "-c", _EPISODE], stdout=subprocess.PIPE, text=True)
+            for _ in range(2)]
+    outs = [json.loads(r.communicate(timeout=900)[0]) for r in runs]
+    assert all(r.returncode == 0 for r in runs)
+    a, b = outs
+    assert a["steps"] == b["steps"] and len(a["steps"]) == 4, (a["steps"], b["steps"])
+    for name, p in a["poses"].items():
+        assert np.linalg.norm(np.subtract(p, b["poses"][name])) < 1e-3, name

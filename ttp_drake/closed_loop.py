@@ -38,6 +38,7 @@ from ttp_drake.perception.observation import (
 from ttp_drake.planning import add_planner
 from ttp_drake.scenario import Scenario
 from ttp_drake.station import MakeStation, dish_poses, station_dishes
+from ttp_drake.systems.grasp_selector import GraspSelectorSystem
 from ttp_drake.systems.perception import PerceptionSystems
 from ttp_drake.systems.pick_place_controller import PickPlaceController, Plan
 from ttp_drake.systems.ttp_planner import TtpPlanner
@@ -54,7 +55,9 @@ class ClosedLoopDiagram:
     station: Diagram
     perception: PerceptionSystems
     planner: TtpPlanner
+    grasps: GraspSelectorSystem
     controller: PickPlaceController
+    workcell: Workcell  # the arm's IK and its collision checks against the kitchen
 
 
 def MakeClosedLoopDiagram(scenario: Scenario, policy: Policy, prompt: Prompt, meshcat=None,
@@ -64,6 +67,16 @@ def MakeClosedLoopDiagram(scenario: Scenario, policy: Policy, prompt: Prompt, me
     builder = DiagramBuilder()
     station = builder.AddNamedSystem("station", station or MakeStation(scenario, meshcat))
     perception, planner = add_planner(builder, station, scenario, policy, prompt)
+    workcell = Workcell()
+    # Grasps on the decided dish from the fused cloud; its IK is the workcell's (checked
+    # against the kitchen with the dishwasher's joints of each decision).
+    grasps = builder.AddSystem(GraspSelectorSystem(workcell.model))
+    builder.Connect(perception.fusion.GetOutputPort("point_cloud"), grasps.GetInputPort("point_cloud"))
+    builder.Connect(perception.tokenizer.GetOutputPort("observation"), grasps.GetInputPort("observation"))
+    builder.Connect(planner.GetOutputPort("decision"), grasps.GetInputPort("decision"))
+    for name in ("dishwasher.state", "panda.position_measured"):
+        builder.Connect(station.GetOutputPort(name), grasps.GetInputPort(name))
+    builder.ExportOutput(grasps.GetOutputPort("grasps"), "grasps")
     controller = builder.AddSystem(PickPlaceController(scenario.panda.q0, scenario.panda.hand_width0_m))
     for name in ("panda.position", "hand.position"):
         builder.Connect(controller.GetOutputPort(name), station.GetInputPort(name))
@@ -71,7 +84,7 @@ def MakeClosedLoopDiagram(scenario: Scenario, policy: Policy, prompt: Prompt, me
         builder.ExportOutput(station.GetOutputPort(name), name)
     diagram = builder.Build()
     diagram.set_name("ttp_closed_loop")
-    return ClosedLoopDiagram(diagram, station, perception, planner, controller)
+    return ClosedLoopDiagram(diagram, station, perception, planner, grasps, controller, workcell)
 
 
 @dataclass
@@ -226,7 +239,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
     d = parts.diagram
     ctx = simulator.get_mutable_context()
     ctrl_ctx = parts.controller.GetMyMutableContextFromRoot(ctx)
-    cell = Workcell()
+    cell = parts.workcell
     report = EpisodeReport()
     attempts: dict[tuple, int] = {}  # perceived dish or toggle -> failed tries so far
     masks: list[DishMask] = []
@@ -262,7 +275,9 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         part = None if a.kind != "toggle" else ("door" if a.target == "door" else f"{a.target}_rack")
         model = cell.bind(dw, hand_may_touch=a.kind == "toggle", moved=part)
         try:
-            name, waypoints = plan_action(model, a, perceived, q, dw, ctx.get_time(), attempts.get(key, 0))
+            grasps = None if a.kind == "toggle" else d.GetOutputPort("grasps").Eval(ctx)
+            name, waypoints = plan_action(model, a, perceived, q, dw, ctx.get_time(), attempts.get(key, 0),
+                                          grasps)
         except P.CannotExecute as e:
             step = StepReport(t, str(a), "-", ctx.get_time(), ok=False, reason=str(e))
             report.steps.append(step)

@@ -38,6 +38,12 @@ def register(sub) -> None:
                    help="stop at the plan: do not carry it out with the arm in the physics simulation")
     p.add_argument("--max-steps", type=int_in(1, 1000), default=40, metavar="N",
                    help="decisions the arm carries out at most")
+    p.add_argument("--meshcat", action="store_true",
+                   help="show the episode live in Meshcat (served on localhost only)")
+    p.add_argument("--record", metavar="OUT.html", default=None,
+                   help="save the whole episode as a self-contained Meshcat page "
+                        "(default: DIR/episode.html when the arm carries the plan out)")
+    p.add_argument("--no-record", action="store_true", help="save no recording")
     p.set_defaults(run=run)
 
 
@@ -58,17 +64,20 @@ def run(args) -> int:
     from pydrake.systems.analysis import Simulator
 
     from ttp_drake.closed_loop import MakeClosedLoopDiagram, print_step, run_episode
-    from ttp_drake.io import write_json_atomic
+    from ttp_drake.io import write_json_atomic, write_text_atomic
     from ttp_drake.outputs import check_outputs
     from ttp_drake.perception.demo import load_prompt
     from ttp_drake.perception.observation import state_from_observation
     from ttp_drake.scenario import load_scenario
-    from ttp_drake.station import dish_poses, station_dishes
+    from ttp_drake.station import dish_poses, make_meshcat, meshcat_visualizer, station_dishes
     from ttp_drake.task import metrics as M
     from ttp_drake.task.rollout import rollout_batch
     from ttp_drake.task.session import record_expert
 
-    check_outputs({"--out report.json": Path(args.out) / "report.json"},
+    record = None
+    if not (args.no_record or args.no_execute):
+        record = Path(args.record or Path(args.out) / "episode.html")
+    check_outputs({"--out report.json": Path(args.out) / "report.json", "--record": record},
                   {"--scenario": args.scenario, "--prompt": args.prompt, "--checkpoint": args.checkpoint})
     prompt = load_prompt(args.prompt)
     policy = make_policy(args.policy, args.checkpoint, prompt, args.prompt)
@@ -76,8 +85,17 @@ def run(args) -> int:
 
     print(f"building the diagram: station ({len(scenario.cameras)} cameras) -> perception -> {policy.name}"
           " -> grasps -> arm")
-    parts = MakeClosedLoopDiagram(scenario, policy, prompt)
+    if scenario.hardware:
+        record = None  # a recording shows the simulated plant; a hardware station has none
+    meshcat = make_meshcat() if (args.meshcat or record) and not scenario.hardware else None
+    parts = MakeClosedLoopDiagram(scenario, policy, prompt, meshcat)
     diagram = parts.diagram
+    if meshcat is not None:
+        meshcat.SetCameraPose([-0.45, 0.95, 1.55], [0.45, -0.35, 0.35])
+        if args.meshcat:
+            print(f"Meshcat: {meshcat.web_url()}")
+        if record:
+            meshcat_visualizer(parts.station).StartRecording()
     sim = Simulator(diagram)
     if scenario.hardware:  # the real arm in real time (its driver paces the diagram too)
         sim.set_target_realtime_rate(1.0)
@@ -147,6 +165,12 @@ def run(args) -> int:
                 print(f"  {where + ':':12s} {', '.join(c)}")
         report["execution"] = {**ep.summary(), "where": {n: w for n, w in ep.where.items()},
                                "steps": [vars(st) for st in ep.steps]}
+        if record:
+            vis = meshcat_visualizer(parts.station)
+            vis.StopRecording()
+            vis.PublishRecording()
+            report["record"] = str(write_text_atomic(record, meshcat.StaticHtml()))
+            print(f"recording of the episode: {record}")
     else:
         print("\nnot carried out with the arm (--no-execute)")
     path = write_json_atomic(Path(args.out) / "report.json", report)

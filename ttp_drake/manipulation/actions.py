@@ -33,10 +33,12 @@ def rack_target_W(rack_name: str, cand: layout.Candidate, out_m: float) -> np.nd
 
 
 def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q_now: np.ndarray,
-                dishwasher_q: np.ndarray, t0_s: float, skip_grasps: int = 0
-                ) -> tuple[str, list[motions.Waypoint]]:
+                dishwasher_q: np.ndarray, t0_s: float, skip_grasps: int = 0,
+                grasps: list[G.Grasp] | None = None) -> tuple[str, list[motions.Waypoint]]:
     """The primitive (its name and joint plan) that carries out `action`; CannotExecute if none.
-    `skip_grasps`: how many of the best grasps of this dish already missed (tried last)."""
+    `skip_grasps`: how many of the best grasps of this dish already missed (tried last).
+    `grasps`: those the point-cloud selector found on the dish (`GraspSelectorSystem`), tried
+    first; the category pinches on its perceived pose follow them."""
     door, top, bottom = (float(v) for v in dishwasher_q[:3])
     if action.kind == "toggle":
         if action.target == "door":
@@ -48,7 +50,8 @@ def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q
         verb = "push in" if goal == 0.0 else "pull out"
         return f"{verb} the {action.target} rack", P.move_rack(model, q_now, t0_s, action.target, out, goal)
     od = next(o for o in perceived.observation.dishes if o.ref == int(action.target))
-    cands = G.select_grasps(model, od.category, od.pose_W, q_now, obstacles(perceived, od.ref), top_k=8)
+    cands = list(grasps or []) + G.select_grasps(model, od.category, od.pose_W, q_now,
+                                                 obstacles(perceived, od.ref), top_k=8)
     k = skip_grasps % len(cands) if cands else 0
     cands = cands[k:] + cands[:k]
     if not cands:
