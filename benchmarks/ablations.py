@@ -2,9 +2,9 @@
 
     python benchmarks/ablations.py [--data DIR] [--minutes M] [--out benchmarks/results]
 
-Every variant starts from the same base config (the shipped one, `models/ttp/train.yaml`),
+Every variant starts from the same base config (the shipped one, `models/recipes/ttp.yaml`),
 changes one thing, trains for the same wall-clock budget on the same data (fresh: generated
-from `models/ttp/training_preferences.yaml` unless --data is given) and is measured the same
+from `models/recipes/training_preferences.yaml` unless --data is given) and is measured the same
 way: teacher-forced category accuracy on held-out validation preferences, and closed-loop
 metrics on unseen-test preferences. Writes `ablations.json`, `ablations.md` (a table) and
 `ablations.png` (a bar plot) under --out. Whatever direction the results go, they are printed
@@ -39,9 +39,9 @@ KEYS = ("val_category_accuracy", "packing_efficiency", "inverse_edit_distance", 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--data", help="session directory (default: generate fresh data)")
-    p.add_argument("--preferences", default=str(ROOT / "models/ttp/training_preferences.yaml"))
+    p.add_argument("--preferences", default=str(ROOT / "models/recipes/training_preferences.yaml"))
     p.add_argument("--sessions-per-preference", type=int, default=10)
-    p.add_argument("--config", default=str(ROOT / "models/ttp/train.yaml"))
+    p.add_argument("--config", default=str(ROOT / "models/recipes/ttp.yaml"))
     p.add_argument("--minutes", type=float, default=2.0, help="training budget per variant")
     p.add_argument("--eval-preferences", type=int, default=20)
     p.add_argument("--eval-episodes", type=int, default=2)

@@ -2,6 +2,7 @@
 
     python benchmarks/learning_table.py           # every policy's row per setting (learning.md)
     python benchmarks/learning_table.py --short   # the README's one row per setting
+    python benchmarks/learning_table.py --styles  # the TTP per prompt style and setting (README)
 """
 
 from __future__ import annotations
@@ -15,6 +16,8 @@ SETTINGS = ("unseen_preferences", "seen", "more_objects", "dynamic")
 KEYS = ("packing_efficiency", "inverse_edit_distance", "temporal_efficiency", "category_accuracy",
         "invalid_rate", "failure_rate")
 LABEL = {"more_objects": "more_objects (15-18 dishes)", "dynamic": "dynamic (partial visibility)"}
+STYLES = ("expert_full", "dynamic", "crowded", "person", "imported")
+TARGETS = {"packing_efficiency": 0.98, "inverse_edit_distance": 0.95, "temporal_efficiency": 0.95}
 
 
 def load() -> dict[str, dict]:
@@ -45,8 +48,28 @@ def short(reports: dict[str, dict]) -> str:
     return "\n".join(rows)
 
 
+def styles() -> str:
+    """One row per prompt style and setting (the TTP; `eval_<setting>.json` is expert_full);
+    a metric below its target (PE 0.98, inverse edit 0.95, TE 0.95) is in bold."""
+    rows = ["| prompt style | setting | episodes | PE | inv. edit | TE | cat. acc. | invalid | failed |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    for st in STYLES:
+        for s in SETTINGS:
+            f = RESULTS / (f"eval_{s}.json" if st == "expert_full" else f"eval_{s}_{st}.json")
+            if not f.is_file():
+                continue
+            p = json.loads(f.read_text())["policies"]["ttp"]
+
+            def cell(k, p=p):
+                v = f"{p[k]:.3f}"
+                return f"**{v}**" if p[k] < TARGETS.get(k, 0.0) else v
+            rows.append(f"| {st} | {s} | {p['episodes']} | " + " | ".join(cell(k) for k in KEYS) + " |")
+    return "\n".join(rows)
+
+
 if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--short", action="store_true")
+    ap.add_argument("--styles", action="store_true")
     args = ap.parse_args()
-    print(short(load()) if args.short else full(load()))
+    print(styles() if args.styles else short(load()) if args.short else full(load()))

@@ -144,8 +144,8 @@ def test_fuzz_calibration_points_and_maps(tmp_path):
 def test_fuzz_training_config():
     from ttp_drake.learning import config
 
-    _fuzz(config.load, ROOT / "models" / "ttp" / "train.yaml")
-    _fuzz(config.load_rl, ROOT / "models" / "ttp" / "baselines" / "gnn_rl" / "train.yaml")
+    _fuzz(config.load, ROOT / "models" / "recipes" / "ttp.yaml")
+    _fuzz(config.load_rl, ROOT / "models" / "recipes" / "gnn_rl.yaml")
 
 
 @pytest.mark.parametrize("member", ["card.json", "config.yaml", "model.safetensors"])

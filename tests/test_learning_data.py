@@ -7,7 +7,7 @@ from learning_fixtures import make_data
 from ttp_drake.errors import UserError
 from ttp_drake.learning import data as D
 from ttp_drake.learning import tensors as T
-from ttp_drake.task.tokens import MARKER_OBJECT, MARKER_PLACE
+from ttp_drake.task.tokens import MARKER_OBJECT, MARKER_PLACE, MARKER_SEEN
 
 
 @pytest.fixture(scope="module")
@@ -24,10 +24,17 @@ def test_samples_hold_every_decision_with_one_target(samples):
         assert d["target"].any() and not (d["target"] & ~d["choosable"]).any()
     for d in places:
         assert d["target"].sum() == 1
-    # the prompt: one chosen token per pick and per place, in order of timestep
-    assert len(s.prompt["marker"]) == len(picks) + len(places)
+    # the prompt: every dish as it comes into view (all at the first step in full visibility),
+    # then one chosen token per pick and per place, in order of timestep
+    seen = s.prompt["marker"] == MARKER_SEEN
+    assert seen.sum() == len(places)  # every dish is seen once and placed (or sunk) once
+    assert (s.prompt["timestep"][seen] == 0).all() and seen[: seen.sum()].all()
+    assert (~seen).sum() == len(picks) + len(places)
     assert (np.diff(s.prompt["timestep"]) >= 0).all()
-    assert set(s.prompt["marker"]) <= {MARKER_OBJECT, MARKER_PLACE}
+    assert set(s.prompt["marker"][~seen]) <= {MARKER_OBJECT, MARKER_PLACE}
+    assert s.prompt["counter"][seen].all()
+    assert not s.prompt["counter"][s.prompt["marker"] == MARKER_PLACE].any()
+    assert s.prompt["counter"].sum() == 2 * len(places)  # seen, then picked
 
 
 def test_stream_pairs_sessions_of_the_same_preference_and_is_deterministic(samples):
@@ -89,7 +96,9 @@ def test_prompt_tokens_come_from_the_chosen_indices(samples):
     st = pr.steps[0]
     assert st.pick.refs[st.pick_index] == sess.actions[0].target
     seq = T.prompt_seq(pr)
-    assert np.allclose(seq["pose"][0], st.pick.pose[st.pick_index])
+    first = int((seq["marker"] == MARKER_SEEN).sum())  # the dishes in view come first
+    assert np.allclose(seq["pose"][first], st.pick.pose[st.pick_index])
+    assert seq["marker"][first] == MARKER_OBJECT and seq["timestep"][first] == 0
 
 
 def test_prompts_show_the_situations_categories_when_the_data_allows(samples):
@@ -99,3 +108,31 @@ def test_prompts_show_the_situations_categories_when_the_data_allows(samples):
             assert i not in cands and cands
             best = max(len(s.categories & ss[j].categories) for j in range(len(ss)) if j != i)
             assert all(len(s.categories & ss[j].categories) == best for j in cands)
+
+
+def test_person_sessions_are_prompts_only_and_shifted_prompts_are_deterministic(tmp_path):
+    from ttp_drake.task import preferences
+    from ttp_drake.task.generate import generate
+
+    prefs = list(preferences.training(2))
+    generate(tmp_path, prefs, 3, "full", 0, workers=1, progress=False)
+    generate(tmp_path / "person", prefs, 3, "person", 0, workers=1, progress=False)
+    assert generate(tmp_path / "person", prefs, 3, "person", 0, workers=1, progress=False).written == 0
+    samples = D.load_samples(tmp_path, progress=False)
+    assert sum(not s.situation for ss in samples.values() for s in ss) == 6
+    a = D.PairStream(samples, seed=3, batch_pairs=4, decisions_per_pair=2, shift_m=1.5, shift_fraction=0.5)
+    b = D.PairStream(samples, seed=3, batch_pairs=4, decisions_per_pair=2, shift_m=1.5, shift_fraction=0.5)
+    pairs = [p for u in range(10) for p in a.batch(u)]
+    assert all(p.situation.situation for p in pairs)  # situations are the expert's
+    assert any(not p.prompt.situation for p in pairs)  # a person's sessions prompt them
+    assert [p.prompt_shift_m for p in pairs] == [p.prompt_shift_m for u in range(10) for p in b.batch(u)]
+    shifted = [p for p in pairs if any(p.prompt_shift_m)]
+    assert 0 < len(shifted) < len(pairs)
+    p = shifted[0]
+    batch = D.make_batch([p], {})
+    seq = p.prompt.prompt
+    n = len(seq["marker"])
+    moved = batch.prompt.pose[0, :n, :3].numpy() - seq["pose"][:, :3]
+    assert np.allclose(moved[seq["counter"]], np.array(p.prompt_shift_m, np.float32), atol=1e-5)
+    assert np.allclose(moved[~seq["counter"]], 0.0)
+    assert abs(p.prompt_shift_m[2]) <= 0.75 and max(abs(v) for v in p.prompt_shift_m[:2]) <= 1.5

@@ -10,6 +10,7 @@ from ttp_drake import cli
 from ttp_drake.learning import evaluate as E
 from ttp_drake.learning.train import Trainer
 from ttp_drake.task import preferences
+from ttp_drake.task.demonstrations import PROMPT_DISHES
 from ttp_drake.task.policy import Decision, ExpertPolicy, RandomFeasiblePolicy
 from ttp_drake.task.state import Action
 from ttp_drake.task.tokens import observe, pick_tokens
@@ -31,7 +32,7 @@ def ckpt(tmp_path_factory):
 def test_prompt_scene_shows_every_category(cases):
     for c in cases:
         dishes = [s for s in c.prompt.steps if not isinstance(s.pick.refs[s.pick_index], str)]
-        assert len(dishes) == E.PROMPT_DISHES
+        assert len(dishes) == PROMPT_DISHES
         shapes = {tuple(np.round(s.pick.extents[s.pick_index], 4)) for s in dishes}
         assert len(shapes) == 7
 

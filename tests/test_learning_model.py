@@ -54,7 +54,7 @@ def test_onehot_category_maps_each_category_to_its_own_label():
 
 @pytest.mark.parametrize("kind", ["learned", "fourier", "none"])
 def test_timestep_encoding(kind):
-    enc = M.TimestepEncoding(kind, 8, 16)
+    enc = M.timestep_encoder(kind, 8, 16)
     out = enc(torch.tensor([0, 3, 99]))
     assert out.shape == (3, 8)
     if kind == "none":

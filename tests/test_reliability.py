@@ -286,6 +286,7 @@ def test_train_guards_resume_force_and_nonfinite_loss(data, tmp_path):
 
     foreign = tmp_path / "shipped"
     shutil.copytree(ROOT / "models" / "ttp", foreign, ignore=shutil.ignore_patterns("baselines"))
+    (foreign / "notes.txt").write_text("not a file of the training run")
     before = (foreign / "model.safetensors").read_bytes()
     with pytest.raises(UserError, match="did not make"):
         Trainer(data, foreign, tiny_config(max_updates=2, val_every=2), progress=False).run()
@@ -294,7 +295,7 @@ def test_train_guards_resume_force_and_nonfinite_loss(data, tmp_path):
         Trainer(data, foreign, tiny_config(max_updates=2, val_every=2), resume=True, progress=False).run()
     Trainer(data, foreign, tiny_config(max_updates=2, val_every=2), progress=False, force=True).run()
     assert (foreign / "model.safetensors").read_bytes() != before
-    assert not (foreign / "training_preferences.yaml").exists()  # the old set is gone as a set
+    assert not (foreign / "notes.txt").exists()  # the old set is gone as a set
     assert sorted(p.name for p in tmp_path.iterdir()) == ["shipped"]
 
     blown = tmp_path / "blown"

@@ -31,10 +31,13 @@ DEFAULT_SCENARIO = DIAGRAMS_DIR / "default.yaml"
 HARDWARE_SCENARIO = DIAGRAMS_DIR / "hardware.yaml"
 DEFAULT_PROMPT = DIAGRAMS_DIR / "prompt_default.json"
 TTP_CHECKPOINT = MODELS_DIR / "ttp"
-GNN_IL_CHECKPOINT = TTP_CHECKPOINT / "baselines" / "gnn_il"
-GNN_RL_CHECKPOINT = TTP_CHECKPOINT / "baselines" / "gnn_rl"
-TRAINING_PREFERENCES = TTP_CHECKPOINT / "training_preferences.yaml"
-TRAIN_CONFIG = TTP_CHECKPOINT / "train.yaml"
+# Checkpoint directories hold only what training writes (so `train --force` replaces one as a
+# set); the recipes that made them are in models/recipes/.
+GNN_IL_CHECKPOINT = MODELS_DIR / "baselines" / "gnn_il"
+GNN_RL_CHECKPOINT = MODELS_DIR / "baselines" / "gnn_rl"
+RECIPES_DIR = MODELS_DIR / "recipes"
+TRAINING_PREFERENCES = RECIPES_DIR / "training_preferences.yaml"
+TRAIN_CONFIG = RECIPES_DIR / "ttp.yaml"
 
 
 def model_path(relative: str) -> Path:

@@ -35,8 +35,10 @@ train:
   batch_pairs: 32
   decisions_per_pair: 4
   pick_target: category
-  max_updates: 100000
-  max_minutes: 6.0
+  prompt_shift_m: 1.5
+  prompt_shift_fraction: 0.5
+  max_updates: 1000
+  max_minutes: 0.0
   val_every: 250
   val_pairs: 200
   patience: 100

@@ -147,7 +147,7 @@ def run(args) -> dict:
     from ttp_drake.scenario import load_scenario
 
     prompt = load_prompt(args.prompt)
-    policy = make_policy(args.policy, args.checkpoint, prompt, args.prompt)
+    policy = make_policy(args.policy, args.checkpoint, prompt, args.prompt, args.device)
     scenario = load_scenario(args.scenario, args.scenario_name)
     t0 = time.perf_counter()
     rep = run_closed_loop(scenario, policy, prompt, args.max_steps, progress=False)

@@ -25,6 +25,7 @@ import argparse
 from pathlib import Path
 
 from ttp_drake.cli_types import int_in
+from ttp_drake.learning.cli_args import add_device_argument
 from ttp_drake.resources import DEFAULT_PROMPT, TTP_CHECKPOINT
 
 SETTLE_S = 0.5
@@ -57,6 +58,7 @@ def add_episode_arguments(p: argparse.ArgumentParser,
                    help="the planner's checkpoint directory")
     p.add_argument("--policy", choices=("ttp", "expert"), default="ttp",
                    help="expert: the scripted upper bound (needs a prompt with a preference)")
+    add_device_argument(p)
 
 
 def run(args) -> int:
@@ -80,7 +82,7 @@ def run(args) -> int:
     check_outputs({"--out report.json": Path(args.out) / "report.json", "--record": record},
                   {"--scenario": args.scenario, "--prompt": args.prompt, "--checkpoint": args.checkpoint})
     prompt = load_prompt(args.prompt)
-    policy = make_policy(args.policy, args.checkpoint, prompt, args.prompt)
+    policy = make_policy(args.policy, args.checkpoint, prompt, args.prompt, args.device)
     scenario = load_scenario(args.scenario, args.scenario_name)
 
     print(f"building the diagram: station ({len(scenario.cameras)} cameras) -> perception -> {policy.name}"
@@ -178,9 +180,9 @@ def run(args) -> int:
     return 0 if result.trace.failure is None else 1
 
 
-def make_policy(kind: str, checkpoint: str, prompt, prompt_file: str):
-    """The shipped TTP (or any checkpoint), or the scripted expert for a prompt that records
-    its preference."""
+def make_policy(kind: str, checkpoint: str, prompt, prompt_file: str, device: str = "cpu"):
+    """The shipped TTP (or any checkpoint) on `device` (`--device`), or the scripted expert for
+    a prompt that records its preference."""
     from ttp_drake.errors import UserError
     from ttp_drake.task.policy import ExpertPolicy
 
@@ -193,7 +195,7 @@ def make_policy(kind: str, checkpoint: str, prompt, prompt_file: str):
     if not (Path(checkpoint) / "config.yaml").exists():
         raise UserError(f"{checkpoint}: no checkpoint there (config.yaml missing); "
                         "train one with `ttp-drake train` or pass --policy expert")
-    return LearnedPolicy.load(checkpoint)
+    return LearnedPolicy.load(checkpoint, device=device)
 
 
 def _describe(ref, perceived) -> str:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from ttp_drake.cli_types import SECONDS, int_in
+from ttp_drake.learning.cli_args import add_device_argument
 
 
 def register(sub) -> None:
@@ -25,6 +26,7 @@ def register(sub) -> None:
                         "(default: none, the station alone)")
     p.add_argument("--checkpoint", metavar="DIR", default=None,
                    help="planner checkpoint for --prompt (default: models/ttp)")
+    add_device_argument(p)
     p.set_defaults(run=run_simulate)
 
     d = sub.add_parser("diagram", help="write the station's system diagram as SVG (graphviz)")
@@ -75,7 +77,7 @@ def run_simulate(args) -> int:
         from ttp_drake.resources import TTP_CHECKPOINT
 
         prompt = load_prompt(args.prompt)
-        policy = LearnedPolicy.load(args.checkpoint or TTP_CHECKPOINT)
+        policy = LearnedPolicy.load(args.checkpoint or TTP_CHECKPOINT, device=args.device)
         parts = MakePlanningDiagram(scenario, policy, prompt, meshcat)
         root, station = parts.diagram, parts.station
     else:

@@ -8,16 +8,19 @@ from ttp_drake.cli_types import COUNT, SEED, THREADS
 
 
 def register(sub) -> None:
-    g = sub.add_parser("generate", help="generate expert demonstration sessions",
+    g = sub.add_parser("generate", help="generate demonstration sessions (expert or person)",
                        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     g.add_argument("--out", required=True, metavar="DIR", help="output directory")
     g.add_argument("--preferences", metavar="FILE",
                    help="preference YAML (default: the 7 training preferences)")
     g.add_argument("--sessions-per-preference", type=COUNT, default=100, metavar="N",
                    help="sessions written per preference")
-    g.add_argument("--setting", choices=("full", "dynamic"), default="full",
+    g.add_argument("--setting", choices=("full", "dynamic", "person"), default="full",
                    help="full: every dish on the counter from the start; dynamic: 40%% at first, then "
-                        "one more after each action once those are loaded")
+                        "one more after each action once those are loaded; person: the person "
+                        "demonstrator (task/demonstrations.py: any order within the rules that shows "
+                        "the preference, visibility, 6-18 dishes, capacity and pose noise drawn per "
+                        "session), prompts for training")
     g.add_argument("--seed", type=SEED, default=0, metavar="S",
                    help="seed of the scenes (the sessions depend on it alone, not on --workers)")
     g.add_argument("--workers", type=THREADS, default=None, help="processes (default: all cores)")

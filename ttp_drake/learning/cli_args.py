@@ -32,9 +32,18 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--sessions-per-preference", type=COUNT, default=20, help="with --generate")
     p.add_argument("--dynamic-sessions-per-preference", type=int_in(0), default=0,
                    help="with --generate: also this many dynamic-setting sessions, into DATA/dynamic")
+    p.add_argument("--person-sessions-per-preference", type=int_in(0), default=0,
+                   help="with --generate: also this many of the person demonstrator's sessions, into "
+                        "DATA/person (prompts only: the situations stay the expert's)")
     p.add_argument("--seed", type=SEED, default=0, help="with --generate: the generator's seed")
     p.add_argument("--workers", type=THREADS, default=1, help="with --generate: generator processes")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_device_argument(p)
+
+
+def add_device_argument(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--device", choices=("auto", "cpu", "cuda"), default="auto",
+                   help="where the network runs: auto is CUDA when torch sees a GPU, else the CPU")
 
 
 def add_evaluate_arguments(p: argparse.ArgumentParser) -> None:
@@ -46,7 +55,15 @@ def add_evaluate_arguments(p: argparse.ArgumentParser) -> None:
                    help="preference YAML to evaluate instead of the setting's own (default: the setting's)")
     p.add_argument("--num-preferences", type=COUNT, default=20,
                    help="how many of the setting's preferences (ignored with --preferences)")
-    p.add_argument("--episodes", type=COUNT, default=5, help="episodes per preference")
+    p.add_argument("--episodes", type=COUNT, default=5, help="episodes per preference (per session with "
+                   "imported:DIR)")
+    p.add_argument("--prompt-style", default="expert_full", metavar="STYLE",
+                   help="how the prompt is demonstrated: expert_full (the expert, 14 dishes of every "
+                        "category), dynamic (the expert, dishes appearing one per step), crowded (the "
+                        "expert, 16-18 dishes: racks full, dishes to the sink), person (a person's "
+                        "order, capacity, visibility and pose noise, drawn), or imported:DIR (every "
+                        "session file under DIR, each with its own preference; the situations hold "
+                        "only the categories it shows)")
     p.add_argument("--seed", type=SEED, default=0, metavar="S", help="seed of the scenes")
     p.add_argument("--json", metavar="OUT",
                    help="write the report as one JSON object (default: printed only)")
@@ -60,3 +77,28 @@ def add_evaluate_arguments(p: argparse.ArgumentParser) -> None:
                    help="record the results in the checkpoint's card.json and card.md")
     p.add_argument("--threads", type=THREADS, default=1, help="torch threads")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_device_argument(p)
+
+
+def add_study_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--out", required=True, metavar="DIR",
+                   help="results: rows.jsonl (one JSON row per finished cell), table.md, plots, cells/")
+    p.add_argument("--data", metavar="DIR", help="the shared session directory (default: OUT/data)")
+    p.add_argument("--axes", default="training_preferences,demos_per_preference",
+                   help="comma-separated axes to vary, one at a time around the base cell")
+    p.add_argument("--seeds", type=COUNT, default=2, help="training seeds per cell")
+    p.add_argument("--base-preferences", type=COUNT, default=30, help="training preferences of the base cell")
+    p.add_argument("--base-demos", type=COUNT, default=10,
+                   help="demonstrations per preference of the base cell")
+    p.add_argument("--prompt-style", default="expert_full", metavar="STYLE",
+                   help="prompt style of the evaluation (as evaluate --prompt-style)")
+    p.add_argument("--updates", type=COUNT, default=400, help="training updates per cell")
+    p.add_argument("--eval-preferences", type=COUNT, default=10, help="unseen-test preferences per cell")
+    p.add_argument("--eval-episodes", type=COUNT, default=2, help="episodes per evaluation preference")
+    p.add_argument("--workers", type=THREADS, default=2, help="local worker processes (cells at once)")
+    p.add_argument("--ray", metavar="ADDRESS", help="run the cells as tasks on this Ray cluster instead "
+                   "(pip install 'ttp-drake[ray]'; local: start one on this machine for the run)")
+    p.add_argument("--max-cells", type=int_in(0), default=0, help="run only the first N cells of the grid "
+                   "(0: all)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_device_argument(p)

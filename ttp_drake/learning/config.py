@@ -116,6 +116,10 @@ class TrainConfig:
     batch_pairs: int = 8  # prompt-situation pairs per update
     decisions_per_pair: int = 8  # decisions of the situation per pair (sampled)
     pick_target: str = "category"  # a pick is right if it has the target's category
+    # Augmentation: this fraction of the prompts has its counter dishes moved by up to
+    # prompt_shift_m along x and y (half along z), the same demonstration in another frame.
+    prompt_shift_m: float = 0.0
+    prompt_shift_fraction: float = 0.0
     max_updates: int = 20000
     max_minutes: float = 0.0  # 0: no time limit
     val_every: int = 100  # updates between validations (and checkpoints)

@@ -21,7 +21,7 @@ from torch import Tensor
 from tqdm import tqdm
 
 from ttp_drake.errors import UserError
-from ttp_drake.learning.tensors import Seq, TokenBatch, collate, decision_seqs, prompt_seq
+from ttp_drake.learning.tensors import Seq, TokenBatch, collate, decision_seqs, prompt_seq, shift_counter
 from ttp_drake.task import preferences as prefs_mod
 from ttp_drake.task.generate import session_files
 from ttp_drake.task.policy import prompt_from_session
@@ -35,6 +35,10 @@ class SessionSample:
     prompt: Seq  # this session's choices, as a prompt
     decisions: list[Seq]  # this session's decisions, as a situation
     categories: frozenset = frozenset()  # the dish categories of the session
+    # The expert's sessions are situations (their decisions are the targets) and prompts; a
+    # person's (`generate --setting person`) are prompts only: they show the preference in
+    # another style, and the planner is to load as the expert would.
+    situation: bool = True
 
 
 def prompt_candidates(sessions: list[SessionSample], i: int) -> list[int]:
@@ -54,7 +58,8 @@ def sample_of(session: Session, path: str = "", by_category: bool = True) -> Ses
     prompt = prompt_from_session(session, path or "<session>")
     decisions = [d for st in prompt.steps for d in decision_seqs(st, by_category)]
     cats = frozenset(d.category for d in session.initial_state.dishes)
-    return SessionSample(session.preference.canonical_name, path, prompt_seq(prompt), decisions, cats)
+    return SessionSample(session.preference.canonical_name, path, prompt_seq(prompt), decisions, cats,
+                         session.source == "expert")
 
 
 def load_samples(data_dir: str | Path, by_category: bool = True,
@@ -82,20 +87,27 @@ class Pair:
     prompt: SessionSample
     situation: SessionSample
     decisions: list[int]  # indices into situation.decisions
+    prompt_shift_m: tuple[float, float, float] = (0.0, 0.0, 0.0)  # of the prompt's counter dishes
 
 
 class PairStream:
     """Deterministic, streamed prompt-situation pairs (see the module docstring)."""
 
     def __init__(self, samples: dict[str, list[SessionSample]], seed: int, batch_pairs: int,
-                 decisions_per_pair: int):
+                 decisions_per_pair: int, shift_m: float = 0.0, shift_fraction: float = 0.0):
+        """`shift_m`, `shift_fraction`: that fraction of the prompts has its counter dishes moved
+        by an offset uniform in [-shift_m, shift_m] along x and y and half that along z (a
+        demonstration recorded in another kitchen's frame, as the authors' are)."""
+        self.shift_m, self.shift_fraction = shift_m, shift_fraction
         self.samples = samples
-        self.items = [(p, i) for p in sorted(samples) for i in range(len(samples[p]))]
+        self.items = [(p, i) for p in sorted(samples) for i in range(len(samples[p]))
+                      if samples[p][i].situation]
         if not self.items:
-            raise UserError("no training sessions")
+            raise UserError("no training sessions (of the expert: a person's sessions are prompts only)")
         self.seed, self.batch_pairs, self.k = seed, batch_pairs, decisions_per_pair
         self._perm_cache: dict[int, np.ndarray] = {}
-        self.candidates = {p: [prompt_candidates(ss, i) for i in range(len(ss))] for p, ss in samples.items()}
+        self.candidates = {p: [prompt_candidates(ss, i) if ss[i].situation else [] for i in range(len(ss))]
+                           for p, ss in samples.items()}
 
     def __len__(self) -> int:
         return len(self.items)
@@ -116,7 +128,10 @@ class PairStream:
         sit = sessions[i]
         n = len(sit.decisions)
         dec = sorted(rng.choice(n, size=min(self.k, n), replace=False).tolist())
-        return Pair(sessions[j], sit, dec)
+        shift = (0.0, 0.0, 0.0)
+        if self.shift_m > 0 and rng.random() < self.shift_fraction:
+            shift = tuple(float(v) for v in rng.uniform(-1, 1, 3) * self.shift_m * np.array([1, 1, 0.5]))
+        return Pair(sessions[j], sit, dec, shift)
 
     def batch(self, update: int) -> list[Pair]:
         return [self.pair_at(update * self.batch_pairs + b) for b in range(self.batch_pairs)]
@@ -136,7 +151,7 @@ def validation_pairs(samples: dict[str, list[SessionSample]], seed: int, limit: 
     for i in range(longest):
         for p in prefs:
             ss = samples[p]
-            if i >= len(ss):
+            if i >= len(ss) or not ss[i].situation:
                 continue
             cands = prompt_candidates(ss, i)
             j = cands[int(rng.integers(len(cands)))]
@@ -153,9 +168,14 @@ class Batch:
     pair_index: Tensor  # (N,) which prompt each decision belongs to
     pref_index: Tensor  # (B,) index of the pair's preference in the vocabulary, -1 if unknown
 
+    def to(self, device: torch.device) -> Batch:
+        return Batch(self.prompt.to(device), self.decisions.to(device), self.pair_index.to(device),
+                     self.pref_index.to(device))
+
 
 def make_batch(pairs: list[Pair], vocab: dict[str, int]) -> Batch:
-    prompts = collate([p.prompt.prompt for p in pairs])
+    prompts = collate([shift_counter(p.prompt.prompt, p.prompt_shift_m) if any(p.prompt_shift_m)
+                       else p.prompt.prompt for p in pairs])
     seqs, owner = [], []
     for b, p in enumerate(pairs):
         for i in p.decisions:
@@ -183,11 +203,13 @@ def split(samples: dict[str, list[SessionSample]], mode: str, fraction: float, s
                 {p: samples[p] for p in prefs if p in val_names})
     train, val = {}, {}
     for p in prefs:
-        ss = samples[p]
-        n_val = max(1, round(fraction * len(ss))) if len(ss) >= 3 else 0
-        train[p] = ss[: len(ss) - n_val]
+        # held out: the last expert sessions (situations); a person's stay in training as prompts
+        sit = [s for s in samples[p] if s.situation]
+        n_val = max(1, round(fraction * len(sit))) if len(sit) >= 3 else 0
+        held = {id(s) for s in sit[len(sit) - n_val:]}
+        train[p] = [s for s in samples[p] if id(s) not in held]
         if n_val:
-            val[p] = ss[len(ss) - n_val:]
+            val[p] = sit[len(sit) - n_val:]
     if not val:
-        val = {p: ss[-1:] for p, ss in samples.items()}
+        val = {p: [s for s in ss if s.situation][-1:] for p, ss in samples.items()}
     return train, val

@@ -32,10 +32,11 @@ from ttp_drake.errors import UserError
 from ttp_drake.io import write_json_atomic
 from ttp_drake.learning import checkpoint as ck
 from ttp_drake.learning.config import ModelConfig
+from ttp_drake.learning.device import resolve
 from ttp_drake.learning.tensors import collate, pick_seq, place_seq, prompt_seq
+from ttp_drake.task import demonstrations as demos
 from ttp_drake.task import metrics as M
 from ttp_drake.task import preferences as prefs_mod
-from ttp_drake.task.categories import CATEGORY_NAMES
 from ttp_drake.task.policy import (
     Decision,
     ExpertPolicy,
@@ -43,16 +44,21 @@ from ttp_drake.task.policy import (
     Prompt,
     RandomFeasiblePolicy,
     place_choices,
-    prompt_from_steps,
+    prompt_from_session,
 )
 from ttp_drake.task.preferences import Preference
 from ttp_drake.task.rollout import rollout_batch
-from ttp_drake.task.scenes import DISHES_RANGE, random_scene
+from ttp_drake.task.scenes import DISHES_RANGE
 from ttp_drake.task.session import Session, record_expert
 from ttp_drake.task.state import Action, State
 from ttp_drake.task.tokens import Tokens, observe, pick_tokens
 
-PROMPT_DISHES = 14
+SCENE_KIND = {"seen": "full", "unseen_preferences": "full", "more_objects": "more_objects",
+              "dynamic": "dynamic"}
+
+
+def env_of(setting: str) -> str:
+    return "dynamic" if setting == "dynamic" else "full"
 
 
 class LearnedPolicy:
@@ -62,15 +68,19 @@ class LearnedPolicy:
 
     def __init__(self, model: torch.nn.Module, cfg: ModelConfig, name: str = "ttp",
                  vocabulary: Sequence[str] = ()):
+        """The model runs where its parameters are (`load(..., device=)` puts them there)."""
         self.model, self.cfg, self.name = model.eval(), cfg, name
+        self.device = next(model.parameters()).device
         self.vocab = {p: i for i, p in enumerate(vocabulary)}
         self._cache: dict[int, tuple] = {}
 
     @classmethod
-    def load(cls, ckpt: str | Path, name: str | None = None) -> LearnedPolicy:
-        """The policy of a checkpoint, named `ttp`, `gnn_il` or (a GNN trained by REINFORCE,
-        as its card says) `gnn_rl` unless `name` is given."""
+    def load(cls, ckpt: str | Path, name: str | None = None,
+             device: str | torch.device = "cpu") -> LearnedPolicy:
+        """The policy of a checkpoint on a device (`--device`), named `ttp`, `gnn_il` or (a GNN
+        trained by REINFORCE, as its card says) `gnn_rl` unless `name` is given."""
         model, cfg, card = ck.load_model(ckpt)
+        model = model.to(resolve(device))
         vocab = card.get("data", {}).get("preference_vocabulary", [])
         return cls(model, cfg, name or policy_name(cfg, card), vocab)
 
@@ -83,7 +93,7 @@ class LearnedPolicy:
             self._cache.clear()
         missing = [p for p in prompts if id(p) not in self._cache or self._cache[id(p)][0] is not p]
         if missing:
-            enc = self.model.encode_prompt(collate([prompt_seq(p) for p in missing]))
+            enc = self.model.encode_prompt(collate([prompt_seq(p) for p in missing]).to(self.device))
             for i, p in enumerate(missing):
                 self._cache[id(p)] = (p, *(e[i] for e in enc))
         # prompts differ in length: pad the cached memories to the longest
@@ -97,14 +107,15 @@ class LearnedPolicy:
                 torch.stack([pad(self._cache[id(p)][3], 0.0) for p in prompts]))
 
     def _logits(self, prompts: Sequence[Prompt], seqs) -> torch.Tensor:
-        b = collate(seqs)
-        idx = torch.arange(len(seqs))
+        """(N, L) logits on the CPU (the caller reads them with numpy)."""
+        b = collate(seqs).to(self.device)
         if self.cfg.kind == "ttp":
             mem, valid, ext = self._memory(prompts)
-            return self.model.decode(mem, valid, b, ext)
+            return self.model.decode(mem, valid, b, ext).cpu()
+        idx = torch.arange(len(seqs), device=self.device)
         pref = torch.tensor([self.vocab.get(p.preference.canonical_name, -1) if p.preference else -1
-                             for p in prompts], dtype=torch.long)
-        return self.model(None, b, idx, pref)
+                             for p in prompts], dtype=torch.long, device=self.device)
+        return self.model(None, b, idx, pref).cpu()
 
     def pick_probs(self, prompts: Sequence[Prompt], picks: Sequence[Tokens]) -> list[np.ndarray]:
         with torch.inference_mode():
@@ -175,16 +186,6 @@ def teacher_forced_accuracy(policy, prompts: Sequence[Prompt], sessions: Sequenc
     return out
 
 
-def prompt_scene(rng: np.random.Generator, n: int = PROMPT_DISHES) -> State:
-    """A full-visibility prompt scene holding every category (so the demonstration shows the
-    whole preference)."""
-    for _ in range(200):
-        s = random_scene(rng, n)
-        if {d.category for d in s.dishes} >= set(CATEGORY_NAMES):
-            return s
-    raise RuntimeError("could not draw a prompt scene holding every category")
-
-
 @dataclass
 class Case:
     preference: Preference
@@ -193,28 +194,51 @@ class Case:
     situation: State
     expert: Session
     appear_seed: int
+    prompt_source: str = ""  # the session file of an `imported:` prompt
 
 
-def make_cases(prefs: Sequence[Preference], episodes: int, setting: str, seed: int) -> list[Case]:
-    scene_kind = {"seen": "full", "unseen_preferences": "full", "more_objects": "more_objects",
-                  "dynamic": "dynamic"}[setting]
-    env = "dynamic" if setting == "dynamic" else "full"
-    lo, hi = DISHES_RANGE[scene_kind]
+def situation_of(setting: str, rng: np.random.Generator, categories=None) -> State:
+    """The scene to load in a setting (`DISHES_RANGE`), of `categories` only if given; fewer
+    dishes when those drawn do not fit the counter's reachable part (at 15-18 they may not)."""
+    lo, hi = DISHES_RANGE[SCENE_KIND[setting]]
+    return demos.fitting_scene(rng, int(rng.integers(lo, hi + 1)), categories)
+
+
+def _case(p: Preference, e: int, prompt: Prompt, situation: State, setting: str,
+          rng: np.random.Generator, source: str = "") -> Case:
+    appear_seed = int(rng.integers(2**31))
+    expert = record_expert(situation, p, env_of(setting), np.random.default_rng(appear_seed))
+    return Case(p, e, prompt, situation, expert, appear_seed, source)
+
+
+def make_cases(prefs: Sequence[Preference], episodes: int, setting: str, seed: int,
+               prompt_style: str = "expert_full") -> list[Case]:
+    """Per preference and episode a prompt of the style and a situation of the setting. An
+    `imported:DIR` style takes its preferences from the sessions (`prefs` is not used): each
+    session prompts `episodes` situations holding only the categories it picks (a prompt
+    cannot teach where a category it never shows goes)."""
     cases = []
+    if prompt_style.startswith(demos.IMPORTED):
+        for path, rel, sess in demos.imported_sessions(prompt_style):
+            prompt = prompt_from_session(sess, str(path))
+            cats = sorted({M.action_symbol(st.state, st.action) for st in sess.steps
+                           if st.action.kind != "toggle"})
+            for e in range(episodes):
+                rng = np.random.default_rng([seed, zlib.crc32(rel.encode()), e, 991])
+                cases.append(_case(sess.preference, e, prompt, situation_of(setting, rng, cats), setting, rng,
+                                   str(path)))
+        return cases
+    demos.check_style(prompt_style)
     for p in prefs:
         for e in range(episodes):
             rng = np.random.default_rng([seed, zlib.crc32(p.canonical_name.encode()), e, 991])
-            demo = record_expert(prompt_scene(rng), p, "full", rng)
-            prompt = prompt_from_steps([s.state for s in demo.steps], demo.actions, p)
-            situation = random_scene(rng, int(rng.integers(lo, hi + 1)))
-            appear_seed = int(rng.integers(2**31))
-            expert = record_expert(situation, p, env, np.random.default_rng(appear_seed))
-            cases.append(Case(p, e, prompt, situation, expert, appear_seed))
+            demo = demos.demonstrate(prompt_style, p, rng)
+            cases.append(_case(p, e, prompt_from_session(demo), situation_of(setting, rng), setting, rng))
     return cases
 
 
 def evaluate_policy(policy, cases: Sequence[Case], setting: str) -> dict:
-    env = "dynamic" if setting == "dynamic" else "full"
+    env = env_of(setting)
     prompts = [c.prompt for c in cases]
     results = rollout_batch(policy, prompts, [c.situation for c in cases], env,
                             [c.appear_seed for c in cases])
@@ -223,7 +247,8 @@ def evaluate_policy(policy, cases: Sequence[Case], setting: str) -> dict:
     for c, r, a in zip(cases, results, accs):
         et = M.Trace([M.action_symbol(s.state, s.action) for s in c.expert.steps], c.expert.final_state)
         m = M.episode_metrics(c.preference, et, r.trace)
-        rows.append({"preference": c.preference.canonical_name, "episode": c.episode, **m,
+        rows.append({"preference": c.preference.canonical_name, "episode": c.episode,
+                     **({"prompt": c.prompt_source} if c.prompt_source else {}), **m,
                      "category_accuracy": a, "invalid": r.invalid,
                      "failure": r.trace.failure, "policy_actions": r.trace.num_actions,
                      "expert_actions": et.num_actions})
@@ -266,22 +291,32 @@ def setting_preferences(setting: str, n: int, card: dict, file: str | None) -> l
 def evaluate(checkpoint: str | Path, setting: str, preferences_file: str | None = None,
              num_preferences: int = 20, episodes: int = 5, seed: int = 0, baselines: bool = False,
              gnn_checkpoint: str | Path | None = None, progress: bool = True,
-             gnn_rl_checkpoint: str | Path | None = None) -> dict:
-    """The report of one setting. With `baselines`: the expert, random-feasible and, where
-    their checkpoints exist, GNN-IL and GNN-RL (named from their cards), on the same cases."""
+             gnn_rl_checkpoint: str | Path | None = None, prompt_style: str = "expert_full",
+             device: str = "cpu") -> dict:
+    """The report of one setting and prompt style. With `baselines`: the expert,
+    random-feasible and, where their checkpoints exist, GNN-IL and GNN-RL (named from their
+    cards), on the same cases."""
     if episodes < 1:
         raise UserError(f"--episodes: {episodes}: must be at least 1")
-    policy = LearnedPolicy.load(checkpoint)
+    device = resolve(device)
+    demos.check_style(prompt_style)
+    imported = prompt_style.startswith(demos.IMPORTED)
+    if imported and preferences_file:
+        raise UserError("--preferences: not with --prompt-style imported:DIR (each session's own "
+                        "preference is evaluated)")
+    policy = LearnedPolicy.load(checkpoint, device=device)
     card = ck.read_card(Path(checkpoint))
-    prefs = setting_preferences(setting, num_preferences, card, preferences_file)
+    prefs = [] if imported else setting_preferences(setting, num_preferences, card, preferences_file)
     trained = set(card.get("data", {}).get("train_preferences", []))
-    cases = make_cases(prefs, episodes, setting, seed)
+    cases = make_cases(prefs, episodes, setting, seed, prompt_style)
+    if imported:
+        prefs = list({c.preference.canonical_name: c.preference for c in cases}.values())
     policies = [policy]
     if baselines:
         policies += [ExpertPolicy(), RandomFeasiblePolicy(seed)]
         for flag, path in (("--gnn-checkpoint", gnn_checkpoint), ("--gnn-rl-checkpoint", gnn_rl_checkpoint)):
             if path and (Path(path) / ck.MODEL_FILE).is_file():
-                pol = LearnedPolicy.load(path)
+                pol = LearnedPolicy.load(path, device=device)
                 if pol.name in {p.name for p in policies}:
                     raise UserError(f"{flag}: {path}: a second {pol.name} policy (its card names it so)")
                 policies.append(pol)
@@ -290,7 +325,7 @@ def evaluate(checkpoint: str | Path, setting: str, preferences_file: str | None 
         reports[pol.name] = evaluate_policy(pol, cases, setting)
     main = reports[policy.name]
     report = {
-        "setting": setting, "checkpoint": str(checkpoint), "seed": seed,
+        "setting": setting, "prompt_style": prompt_style, "checkpoint": str(checkpoint), "seed": seed,
         "num_preferences": len(prefs), "episodes_per_preference": episodes,
         "preferences_trained_on": sum(p.canonical_name in trained for p in prefs),
         **{k: main[k] for k in M.METRIC_KEYS}, "invalid_rate": main["invalid_rate"],
@@ -314,12 +349,12 @@ def run(args) -> int:
     torch.set_num_threads(args.threads)
     rep = evaluate(args.checkpoint, args.setting, args.preferences, args.num_preferences, args.episodes,
                    args.seed, args.baselines, args.gnn_checkpoint, not args.no_progress,
-                   args.gnn_rl_checkpoint)
+                   args.gnn_rl_checkpoint, args.prompt_style, args.device)
     rep["command"] = "ttp-drake evaluate " + " ".join(shlex.quote(a) for a in sys.argv[2:]) \
         if len(sys.argv) > 1 and sys.argv[1] == "evaluate" else "ttp-drake evaluate"
     keys = list(M.METRIC_KEYS) + ["invalid_rate", "failure_rate"]
-    print(f"setting {rep['setting']}: {rep['num_preferences']} preferences x "
-          f"{rep['episodes_per_preference']} episodes ({rep['preferences_trained_on']} of the "
+    print(f"setting {rep['setting']}, prompt style {rep['prompt_style']}: {rep['num_preferences']} "
+          f"preferences, {rep['episodes']} episodes ({rep['preferences_trained_on']} of the "
           f"preferences were trained on)")
     print(f"{'policy':<10}" + "".join(f"{k:>24}" for k in keys))
     for name, r in rep["policies"].items():
@@ -332,7 +367,8 @@ def run(args) -> int:
 
         with writer_lock(args.checkpoint), staged_dir(args.checkpoint) as d:  # card.json and .md as one
             card = ck.read_card(Path(args.checkpoint))
-            card.setdefault("evaluations", {})[args.setting] = {
+            key = args.setting if args.prompt_style == "expert_full" else f"{args.setting}/{args.prompt_style}"
+            card.setdefault("evaluations", {})[key] = {
                 "command": rep["command"], "policies": rep["policies"],
                 "num_preferences": rep["num_preferences"],
                 "episodes_per_preference": rep["episodes_per_preference"]}

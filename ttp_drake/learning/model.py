@@ -18,18 +18,12 @@ from __future__ import annotations
 import dataclasses
 import math
 
-import numpy as np
 import torch
 from torch import Tensor, nn
 
 from ttp_drake.learning.config import ModelConfig
 from ttp_drake.learning.tensors import TokenBatch
-from ttp_drake.task import layout
-from ttp_drake.task.categories import CATEGORY_NAMES, extents_m
-
-NUM_MARKERS = 4
-_KNOWN_EXTENTS = [extents_m(c) for c in CATEGORY_NAMES] + [
-    list(layout.DOOR_EXTENTS_M), list(layout.RACK_EXTENTS_M)]
+from ttp_drake.task.tokens import TokenSpec, token_spec
 
 
 class FourierFeatures(nn.Module):
@@ -59,10 +53,11 @@ class PlainMLP(nn.Module):
 class CategoryOneHot(nn.Module):
     """Discrete category labels (the ablation): extents matched to the known ones, embedded."""
 
-    def __init__(self, out_dim: int):
+    def __init__(self, out_dim: int, spec: TokenSpec | None = None):
         super().__init__()
-        self.register_buffer("known", torch.tensor(np.array(_KNOWN_EXTENTS), dtype=torch.float32))
-        self.emb = nn.Embedding(len(_KNOWN_EXTENTS) + 1, out_dim)
+        known = (spec or token_spec()).known_extents
+        self.register_buffer("known", torch.tensor(known, dtype=torch.float32))
+        self.emb = nn.Embedding(len(known) + 1, out_dim)
 
     def forward(self, x: Tensor) -> Tensor:  # (..., 3) -> (..., out_dim)
         d = (x.unsqueeze(-2) - self.known).abs().amax(-1)  # (..., K)
@@ -71,44 +66,76 @@ class CategoryOneHot(nn.Module):
         return self.emb(idx)
 
 
-class TimestepEncoding(nn.Module):
-    def __init__(self, kind: str, dim: int, max_timestep: int):
+class LearnedTimestep(nn.Module):
+    def __init__(self, dim: int, max_timestep: int):
         super().__init__()
-        self.kind, self.dim, self.max_t = kind, dim, max_timestep
-        if kind == "learned":
-            self.emb = nn.Embedding(max_timestep, dim)
-        elif kind == "fourier":
-            half = dim // 2
-            self.register_buffer(
-                "freqs", torch.exp(-math.log(4.0 * max_timestep) * torch.arange(half) / max(half, 1)))
-            self.proj = nn.Linear(2 * half + 1, dim)  # + the raw t / max_timestep
+        self.max_t = max_timestep
+        self.emb = nn.Embedding(max_timestep, dim)
 
     def forward(self, t: Tensor) -> Tensor:  # (...,) long -> (..., dim)
-        t = t.clamp(0, self.max_t - 1)
-        if self.kind == "learned":
-            return self.emb(t)
-        if self.kind == "fourier":
-            tf = t.unsqueeze(-1).float()
-            a = tf * self.freqs
-            return self.proj(torch.cat([a.sin(), a.cos(), tf / self.max_t], -1))
-        return torch.zeros(*t.shape, self.dim, device=t.device)
+        return self.emb(t.clamp(0, self.max_t - 1))
+
+
+class FourierTimestep(nn.Module):
+    """Sinusoids of geometric frequencies and the raw t / max_timestep, projected."""
+
+    def __init__(self, dim: int, max_timestep: int):
+        super().__init__()
+        self.max_t = max_timestep
+        half = dim // 2
+        freqs = torch.exp(-math.log(4.0 * max_timestep) * torch.arange(half) / max(half, 1))
+        self.register_buffer("freqs", freqs)
+        self.proj = nn.Linear(2 * half + 1, dim)
+
+    def forward(self, t: Tensor) -> Tensor:
+        tf = t.clamp(0, self.max_t - 1).unsqueeze(-1).float()
+        a = tf * self.freqs
+        return self.proj(torch.cat([a.sin(), a.cos(), tf / self.max_t], -1))
+
+
+class NoTimestep(nn.Module):
+    def __init__(self, dim: int, max_timestep: int):
+        super().__init__()
+        self.dim = dim
+
+    def forward(self, t: Tensor) -> Tensor:
+        return t.new_zeros(*t.shape, self.dim, dtype=torch.float32)
+
+
+TIMESTEP_ENCODINGS: dict[str, type[nn.Module]] = {
+    "learned": LearnedTimestep, "fourier": FourierTimestep, "none": NoTimestep}
+
+
+def timestep_encoder(kind: str, dim: int, max_timestep: int) -> nn.Module:
+    """The timestep encoding of a kind (`ModelConfig.timestep_encoding`)."""
+    return TIMESTEP_ENCODINGS[kind](dim, max_timestep)
+
+
+def category_encoder(cfg: ModelConfig, spec: TokenSpec) -> nn.Module:
+    """Bounding-box extents -> category features (`ModelConfig.category_encoding`)."""
+    if cfg.category_encoding == "onehot":
+        return CategoryOneHot(cfg.category_dim, spec)
+    if cfg.category_encoding == "mlp":
+        return PlainMLP(spec.extents_dim, cfg.category_dim)
+    return FourierFeatures(spec.extents_dim, cfg.category_bands, cfg.category_dim)
+
+
+def pose_encoder(cfg: ModelConfig, spec: TokenSpec) -> nn.Module:
+    """7-D pose -> pose features (`ModelConfig.pose_encoding`)."""
+    if cfg.pose_encoding == "mlp":
+        return PlainMLP(spec.pose_dim, cfg.pose_dim)
+    return FourierFeatures(spec.pose_dim, cfg.pose_bands, cfg.pose_dim)
 
 
 class InstanceEncoder(nn.Module):
     """Token attributes -> instance embedding of size d_model."""
 
-    def __init__(self, cfg: ModelConfig):
+    def __init__(self, cfg: ModelConfig, spec: TokenSpec):
         super().__init__()
-        if cfg.category_encoding == "fourier":
-            self.category = FourierFeatures(3, cfg.category_bands, cfg.category_dim)
-        elif cfg.category_encoding == "mlp":
-            self.category = PlainMLP(3, cfg.category_dim)
-        else:
-            self.category = CategoryOneHot(cfg.category_dim)
-        self.pose = (FourierFeatures(7, cfg.pose_bands, cfg.pose_dim) if cfg.pose_encoding == "fourier"
-                     else PlainMLP(7, cfg.pose_dim))
-        self.timestep = TimestepEncoding(cfg.timestep_encoding, cfg.temporal_dim, cfg.max_timestep)
-        self.marker = nn.Embedding(NUM_MARKERS, cfg.marker_dim)
+        self.category = category_encoder(cfg, spec)
+        self.pose = pose_encoder(cfg, spec)
+        self.timestep = timestep_encoder(cfg.timestep_encoding, cfg.temporal_dim, cfg.max_timestep)
+        self.marker = nn.Embedding(spec.num_markers, cfg.marker_dim)
         self.norm = nn.LayerNorm(cfg.d_model)
 
     def forward(self, b: TokenBatch) -> Tensor:  # -> (B, L, d_model)
@@ -170,65 +197,81 @@ class PointerHead(nn.Module):
         return logits.masked_fill(~b.choosable, float("-inf"))
 
 
+def slots_memory(slots: nn.Module, h: Tensor, p: TokenBatch) -> tuple[Tensor, Tensor, Tensor]:
+    """The slots alone (the paper): no bounding box, so no category bias."""
+    m = slots(h, p.valid)
+    return m, m.new_ones(m.shape[:2], dtype=torch.bool), m.new_zeros(*m.shape[:2], 3)
+
+
+def slots_and_tokens_memory(slots: nn.Module, h: Tensor, p: TokenBatch) -> tuple[Tensor, Tensor, Tensor]:
+    """The slots, then the encoded prompt tokens with their bounding boxes (NaN for slots)."""
+    m = slots(h, p.valid)
+    return (torch.cat([m, h], 1), torch.cat([m.new_ones(m.shape[:2], dtype=torch.bool), p.valid], 1),
+            torch.cat([m.new_full((*m.shape[:2], 3), float("nan")), p.extents], 1))
+
+
+def tokens_memory(slots: None, h: Tensor, p: TokenBatch) -> tuple[Tensor, Tensor, Tensor]:
+    """The encoded prompt tokens alone (the no-slot-attention ablation)."""
+    return h, p.valid, p.extents
+
+
+MEMORIES = {"slots": slots_memory, "slots+tokens": slots_and_tokens_memory}
+
+
+def category_bias(scale: Tensor, width_m: float, s_extents: Tensor, mem_extents: Tensor) -> Tensor:
+    """(N*heads, L, S) bonus on the cross-attention logits, per head `scale` x
+    exp(-|extents difference|^2 / width^2); memory entries without a bounding box get 0."""
+    d2 = (s_extents.unsqueeze(2) - mem_extents.unsqueeze(1)).pow(2).sum(-1)  # (N, L, S)
+    sim = torch.exp(-d2 / width_m ** 2).nan_to_num(0.0)
+    return (scale.view(1, -1, 1, 1) * sim.unsqueeze(1)).flatten(0, 1)
+
+
 class TTP(nn.Module):
     """Prompt encoder (+ slot attention) and situation decoder with a pointer head."""
 
-    def __init__(self, cfg: ModelConfig):
+    def __init__(self, cfg: ModelConfig, spec: TokenSpec | None = None):
         super().__init__()
         self.cfg = cfg
         d = cfg.d_model
-        self.embed = InstanceEncoder(cfg)
+        self.embed = InstanceEncoder(cfg, spec or token_spec())
         enc = nn.TransformerEncoderLayer(d, cfg.num_heads, cfg.ff_dim, cfg.dropout, batch_first=True,
                                          norm_first=True)
         self.encoder = nn.TransformerEncoder(enc, cfg.num_layers, enable_nested_tensor=False)
         self.slots = SlotAttention(d, cfg.num_slots, cfg.slot_iters, cfg.ff_dim) if cfg.use_slots else None
+        self.memory = MEMORIES[cfg.memory] if cfg.use_slots else tokens_memory
         dec = nn.TransformerDecoderLayer(d, cfg.num_heads, cfg.ff_dim, cfg.dropout, batch_first=True,
                                          norm_first=True)
         self.decoder = nn.TransformerDecoder(dec, cfg.num_layers)
         self.pointer = PointerHead(d)
-        if cfg.category_bias:
-            # per head: bonus = scale * exp(-|extents difference|^2 / width^2)
-            self.bias_scale = nn.Parameter(torch.full((cfg.num_heads,), 4.0))
-            self.bias_width_m = 0.02
+        # per head: bonus = scale * exp(-|extents difference|^2 / width^2) (`category_bias`)
+        self.bias_scale = nn.Parameter(torch.full((cfg.num_heads,), 4.0)) if cfg.category_bias else None
+        self.bias_width_m = 0.02
+        # "now": every situation token carries the last timestep, so only the prompt's order is in time
+        self.now = cfg.max_timestep - 1 if cfg.situation_timestep == "now" else None
 
     def encode_prompt(self, p: TokenBatch) -> tuple[Tensor, Tensor, Tensor]:
         """(B, Lp) prompt tokens -> memory (B, S, d), its validity (B, S) and the extents of
-        its token part (B, S, 3; zeros for slots)."""
-        x = self.embed(p)
-        h = self.encoder(x, mask=attention_mask(p.valid, p.timestep, self.cfg.num_heads))
-        if self.slots is None:
-            return h, p.valid, p.extents
-        m = self.slots(h, p.valid)
-        ones = torch.ones(m.shape[:2], dtype=torch.bool, device=m.device)
-        if self.cfg.memory == "slots":
-            return m, ones, torch.zeros(*m.shape[:2], 3, device=m.device)
-        return (torch.cat([m, h], 1), torch.cat([ones, p.valid], 1),
-                torch.cat([torch.full((*m.shape[:2], 3), float("nan"), device=m.device), p.extents], 1))
+        its entries (B, S, 3; NaN or zeros where an entry has no bounding box)."""
+        h = self.encoder(self.embed(p), mask=attention_mask(p.valid, p.timestep, self.cfg.num_heads))
+        return self.memory(self.slots, h, p)
 
-    def _memory_bias(self, mem_extents: Tensor, s: TokenBatch) -> Tensor | None:
-        """(N*heads, L, S) float bias on the cross-attention logits, or None."""
-        if not self.cfg.category_bias:
-            return None
-        d2 = (s.extents.unsqueeze(2) - mem_extents.unsqueeze(1)).pow(2).sum(-1)  # (N, L, S)
-        sim = torch.exp(-d2 / self.bias_width_m ** 2).nan_to_num(0.0)  # slots: no bonus
-        bias = self.bias_scale.view(1, -1, 1, 1) * sim.unsqueeze(1)  # (N, H, L, S)
-        return bias.flatten(0, 1)
+    def _memory_bias(self, mem_extents: Tensor, s: TokenBatch) -> Tensor:
+        """(N*heads, L, S) float mask of the cross-attention: the category bias, if any."""
+        if self.bias_scale is None:
+            return s.extents.new_zeros(s.extents.shape[0] * self.cfg.num_heads, s.extents.shape[1],
+                                       mem_extents.shape[1])
+        return category_bias(self.bias_scale, self.bias_width_m, s.extents, mem_extents)
 
     def decode(self, memory: Tensor, memory_valid: Tensor, s: TokenBatch,
-               memory_extents: Tensor | None = None) -> Tensor:
+               memory_extents: Tensor) -> Tensor:
         """memory (N, S, d) per decision, decisions (N, L) -> logits (N, L)."""
-        if self.cfg.situation_timestep == "now":
-            s = dataclasses.replace(s, timestep=torch.full_like(s.timestep, self.cfg.max_timestep - 1))
+        if self.now is not None:
+            s = dataclasses.replace(s, timestep=torch.full_like(s.timestep, self.now))
         x = self.embed(s)
-        bias = None if memory_extents is None else self._memory_bias(memory_extents, s)
-        if bias is not None:  # padding of the memory as -inf in the same float mask
-            bias = bias.masked_fill(~memory_valid.repeat_interleave(self.cfg.num_heads, 0).unsqueeze(1),
-                                    float("-inf"))
-            h = self.decoder(x, memory, tgt_mask=attention_mask(s.valid, s.timestep, self.cfg.num_heads),
-                             memory_mask=bias)
-        else:
-            h = self.decoder(x, memory, tgt_mask=attention_mask(s.valid, s.timestep, self.cfg.num_heads),
-                             memory_key_padding_mask=~memory_valid)
+        padding = ~memory_valid.repeat_interleave(self.cfg.num_heads, 0).unsqueeze(1)
+        bias = self._memory_bias(memory_extents, s).masked_fill(padding, float("-inf"))
+        h = self.decoder(x, memory, tgt_mask=attention_mask(s.valid, s.timestep, self.cfg.num_heads),
+                         memory_mask=bias)
         return self.pointer(h, s)
 
     def forward(self, prompt: TokenBatch, decisions: TokenBatch, pair_index: Tensor,
@@ -238,15 +281,18 @@ class TTP(nn.Module):
 
 
 class GNN(nn.Module):
-    """GNN-IL baseline: per instance 12 attributes (timestep, extents 3, pose 7, is-object)
-    plus a one-hot of the training preference (zeros for one it was not trained on); graph
-    attention over the fully connected instance graph; the same pointer head."""
+    """GNN-IL baseline: per instance the token's attributes (timestep, extents, pose,
+    is-object: 12 numbers) plus a one-hot of the training preference (zeros for one it was
+    not trained on); graph attention over the fully connected instance graph; the same
+    pointer head."""
 
-    def __init__(self, cfg: ModelConfig):
+    def __init__(self, cfg: ModelConfig, spec: TokenSpec | None = None):
         super().__init__()
         self.cfg = cfg
+        spec = spec or token_spec()
         h = cfg.gnn_hidden
-        self.inp = nn.Sequential(nn.Linear(12 + cfg.num_preferences, h), nn.ReLU(), nn.Linear(h, h))
+        n_attrs = 1 + spec.extents_dim + spec.pose_dim + 1
+        self.inp = nn.Sequential(nn.Linear(n_attrs + cfg.num_preferences, h), nn.ReLU(), nn.Linear(h, h))
         layer = nn.TransformerEncoderLayer(h, 1, 2 * h, 0.0, batch_first=True, norm_first=True)
         self.layers = nn.TransformerEncoder(layer, cfg.gnn_layers, enable_nested_tensor=False)
         self.pointer = PointerHead(h)
@@ -255,7 +301,7 @@ class GNN(nn.Module):
                 pref_index: Tensor) -> Tensor:
         s = decisions
         N, L = s.marker.shape
-        onehot = torch.zeros(N, self.cfg.num_preferences, device=s.pose.device)
+        onehot = s.pose.new_zeros(N, self.cfg.num_preferences)
         pi = pref_index[pair_index]
         known = pi >= 0
         onehot[known.nonzero().squeeze(-1), pi[known]] = 1.0
@@ -267,8 +313,12 @@ class GNN(nn.Module):
         return self.pointer(h, s)
 
 
-def build(cfg: ModelConfig) -> nn.Module:
-    return TTP(cfg) if cfg.kind == "ttp" else GNN(cfg)
+MODELS: dict[str, type[nn.Module]] = {"ttp": TTP, "gnn": GNN}
+
+
+def build(cfg: ModelConfig, spec: TokenSpec | None = None) -> nn.Module:
+    """The model of a config (`ModelConfig.kind`) for the task domain's tokens."""
+    return MODELS[cfg.kind](cfg, spec or token_spec())
 
 
 def set_loss(logits: Tensor, target: Tensor) -> Tensor:

@@ -42,25 +42,21 @@ uninterrupted run would.
 from __future__ import annotations
 
 import dataclasses
-import math
-import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import torch
-from tqdm import tqdm
 
 from ttp_drake.errors import UserError
 from ttp_drake.learning import checkpoint as ck
 from ttp_drake.learning import config as config_mod
 from ttp_drake.learning.config import ReinforceConfig, RLConfig
 from ttp_drake.learning.evaluate import LearnedPolicy
-from ttp_drake.learning.model import build
+from ttp_drake.learning.loop import TrainingLoop, command_line
 from ttp_drake.learning.tensors import collate, pick_seq, place_seq
-from ttp_drake.learning.train import command_line, limit_reached, make_optimizer
-from ttp_drake.outputs import check_outputs, staged_dir, writer_lock
+from ttp_drake.outputs import check_outputs, writer_lock
 from ttp_drake.task import preferences as prefs_mod
 from ttp_drake.task.policy import Decision, History, Prompt, RandomFeasiblePolicy
 from ttp_drake.task.preferences import Preference
@@ -274,15 +270,17 @@ def policy_gradient_loss(model: torch.nn.Module, records: Sequence[EpisodeRecord
                 pref.append(pi)
     n_steps = sum(len(e.decisions) for e in records)
     order = sorted(range(len(seqs)), key=lambda i: len(seqs[i]["marker"]))
-    pg = torch.zeros(())
-    ent = torch.zeros(())
+    device = next(model.parameters()).device
+    pg = torch.zeros((), device=device)
+    ent = torch.zeros((), device=device)
     for c in range(0, len(order), chunk):
         ids = order[c:c + chunk]
-        b = collate([seqs[i] for i in ids])
-        logits = model(None, b, torch.arange(len(ids)), torch.tensor([pref[i] for i in ids]))
+        b = collate([seqs[i] for i in ids]).to(device)
+        logits = model(None, b, torch.arange(len(ids), device=device),
+                       torch.tensor([pref[i] for i in ids], device=device))
         logp = torch.log_softmax(logits, -1)
-        lp = logp.gather(1, torch.tensor([chosen[i] for i in ids]).unsqueeze(1)).squeeze(1)
-        pg = pg - (torch.tensor([weight[i] for i in ids], dtype=torch.float32) * lp).sum()
+        lp = logp.gather(1, torch.tensor([chosen[i] for i in ids], device=device).unsqueeze(1)).squeeze(1)
+        pg = pg - (torch.tensor([weight[i] for i in ids], dtype=torch.float32, device=device) * lp).sum()
         finite = logp.masked_fill(~torch.isfinite(logp), 0.0)  # no 0 x inf in the backward pass
         ent = ent - (logp.exp() * finite).sum()
     pg = pg / max(n_steps, 1)
@@ -296,43 +294,35 @@ def training_preferences(path: str | None) -> list[Preference]:
     return list(prefs_mod.load(path)) if path else list(prefs_mod.training())
 
 
-@dataclass
-class ReinforceTrainer:
-    """One REINFORCE run. On `resume`, the run keeps the config it started with, except the
-    stopping fields (max_updates, max_minutes, threads), taken from `cfg` when `config_given`."""
+class ReinforceTrainer(TrainingLoop):
+    """One REINFORCE run (the loop, files and resuming are `loop.TrainingLoop`'s). A resumed run
+    keeps the preferences it started with."""
 
-    out: Path
-    cfg: RLConfig
-    preferences: list[Preference]
-    resume: bool = False
-    progress: bool = True
-    command: str = ""
-    config_given: bool = True
-    preferences_given: bool = False
-    force: bool = False  # a new run may replace the files of `out`
-    history: list[dict] = field(default_factory=list)
+    algorithm = "reinforce"
+    section = "reinforce"
+    history_fields = HISTORY_FIELDS
+    stop_fields = STOP_FIELDS
 
-    def _setup(self) -> None:
-        self.out = Path(self.out)
-        self._keep = self.resume  # the next write keeps `out`'s files (always, after the first)
-        state = ck.open_run(self.out, self.resume, self.force)
+    def __init__(self, out: str | Path, cfg: RLConfig, preferences: list[Preference], resume: bool = False,
+                 progress: bool = True, command: str = "", config_given: bool = True,
+                 preferences_given: bool = False, force: bool = False,
+                 device: str | torch.device = "cpu"):
+        super().__init__(out, cfg, resume, progress, command or None, config_given, None, device, force)
+        self.preferences = list(preferences)
+        self.preferences_given = preferences_given
+
+    def config_from_state(self, data: dict, where: str) -> RLConfig:
+        return config_mod.rl_from_dict(data, where)
+
+    def prepare(self, state: dict | None) -> None:
+        r = self.cfg.reinforce
         if state is not None:
-            if state.get("algorithm") != "reinforce":
-                raise UserError(f"{self.out / ck.STATE_FILE}: not a REINFORCE run (train it without "
-                                "--algorithm reinforce)")
-            given = self.cfg.reinforce
-            self.cfg = config_mod.rl_from_dict(state["config"], str(self.out / ck.STATE_FILE))
-            if self.config_given:
-                self.cfg.reinforce = dataclasses.replace(
-                    self.cfg.reinforce, **{k: getattr(given, k) for k in STOP_FIELDS})
             kept = [prefs_mod.from_dict(d, str(self.out / ck.STATE_FILE)) for d in state["preferences"]]
             if self.preferences_given and ({p.canonical_name for p in self.preferences}
                                            != {p.canonical_name for p in kept}):
                 raise UserError(f"--preferences: differ from those the run in {self.out} started with "
                                 "(a resumed run keeps its preferences)")
             self.preferences = kept
-        r = self.cfg.reinforce
-        torch.set_num_threads(r.threads)
         if not self.preferences:
             raise UserError("no training preferences")
         names = [p.canonical_name for p in self.preferences]
@@ -341,25 +331,19 @@ class ReinforceTrainer:
                                              num_preferences=max(len(self.vocab), 1))
         unseen = {p.canonical_name for p in prefs_mod.unseen_test()}
         self.unseen_used = sorted(unseen & set(names))
-        torch.manual_seed(r.seed)
-        self.model = build(self.cfg.model)
-        self.opt = make_optimizer(self.model.parameters(), r)
-        self.update, self.elapsed, self.best = 0, 0.0, -math.inf
-        self.best_val: dict = {}
         self.episodes, self.decisions = 0, 0
-        self.stop_reason = ""
         self.val_specs = validation_specs(self.preferences, r)
-        if state is not None:
-            self.model.load_state_dict(state["model"])
-            self.opt.load_state_dict(state["optimizer"])
-            self.update, self.elapsed = int(state["update"]), float(state["elapsed_s"])
-            self.best, self.best_val = float(state["best"]), dict(state["best_val"])
-            self.episodes, self.decisions = int(state["episodes"]), int(state["decisions"])
-            self.history = [dict(x) for x in state["history"]]
-            self.random_val = dict(state["random_val"])
-        else:
+        if state is None:
             rnd = summarize(play(RandomFeasiblePolicy(r.seed), self.val_specs, r.done_bonus))
             self.random_val = {f"val_{k}": v for k, v in rnd.items()}
+
+    def restore(self, state: dict) -> None:
+        self.episodes, self.decisions = int(state["episodes"]), int(state["decisions"])
+        self.random_val = dict(state["random_val"])
+
+    def extra_state(self) -> dict:
+        return {"episodes": self.episodes, "decisions": self.decisions, "random_val": self.random_val,
+                "preferences": [p.to_json() for p in self.preferences]}
 
     def _policy(self, rng: np.random.Generator | None) -> LearnedPolicy:
         vocab = sorted(self.vocab, key=self.vocab.get)
@@ -370,52 +354,60 @@ class ReinforceTrainer:
     def validate(self) -> dict[str, float]:
         """Greedy rollouts (as `ttp-drake evaluate` acts) on the fixed validation episodes."""
         s = summarize(play(self._policy(None), self.val_specs, self.cfg.reinforce.done_bonus))
+        self.model.train()
         return {f"val_{k}": v for k, v in s.items()}
 
-    def train_step(self) -> dict[str, float]:
+    def score(self, val):
+        return val["val_return"]  # the shaped return per dish: what is optimised
+
+    def loss(self):
         r = self.cfg.reinforce
         specs = draw_specs(np.random.default_rng([r.seed, self.update, 0]), self.preferences,
                            r.episodes_per_update // r.group_size, r.group_size, r)
         with torch.no_grad():
             records = play(self._policy(np.random.default_rng([r.seed, self.update, 1])), specs, r.done_bonus)
+        self.model.train()
         loss, stats = policy_gradient_loss(self.model, records, self.vocab, r.gamma, r.group_size,
                                            r.entropy_coef)
-        ck.check_loss(loss, self.update + 1, r.lr, self.out)
-        self.opt.zero_grad(set_to_none=True)
-        loss.backward()
-        if r.grad_clip > 0:
-            torch.nn.utils.clip_grad_norm_(self.model.parameters(), r.grad_clip)
-        self.opt.step()
-        self.update += 1
         self.episodes += len(records)
         self.decisions += sum(len(e.decisions) for e in records)
-        return {**stats, **{f"train_{k}": v for k, v in summarize(records).items()}}
+        train = {f"train_{k}": v for k, v in summarize(records).items() if k != "return"}
+        return loss, {**stats, **train}
 
-    # ------------------------------------------------------------------ files
-    def _state(self) -> dict:
-        return {
-            "algorithm": "reinforce", "model": self.model.state_dict(), "optimizer": self.opt.state_dict(),
-            "update": self.update, "elapsed_s": self.elapsed, "best": self.best, "best_val": self.best_val,
-            "episodes": self.episodes, "decisions": self.decisions, "history": self.history,
-            "random_val": self.random_val, "preferences": [p.to_json() for p in self.preferences],
-            "config": {"model": dataclasses.asdict(self.cfg.model),
-                       "reinforce": dataclasses.asdict(self.cfg.reinforce)},
-        }
+    def progress_columns(self):
+        return {"episodes": self.episodes,
+                "random_val_reward_fraction": self.random_val["val_reward_fraction"]}
+
+    def postfix(self, sums, n):
+        return {"reward": f"{sums['train_reward_fraction'] / n:.3f}",
+                "val": f"{self.best_val.get('val_reward_fraction', float('nan')):.3f}"}
+
+    def result_extras(self) -> dict:
+        return {"random_val": self.random_val}
+
+    def plot(self, a1, a2) -> None:
+        h = self.history
+        u = [x["update"] for x in h]
+        a1.plot(u, [x["train_reward_fraction"] for x in h], label="train (sampled)")
+        a1.plot(u, [x["val_reward_fraction"] for x in h], label="validation (greedy)")
+        a1.plot(u, [x["random_val_reward_fraction"] for x in h], "--", label="random-feasible")
+        a1.set_xlabel("update"), a1.set_ylabel("paper reward per dish"), a1.set_ylim(0, 1.02), a1.legend()
+        a2.plot(u, [x["val_done_rate"] for x in h], label="val finished")
+        a2.plot(u, [x["val_invalid_rate"] for x in h], label="val invalid action")
+        a2.plot(u, [x["entropy"] for x in h], label="train entropy (nats)")
+        a2.set_xlabel("update"), a2.legend()
 
     def card(self) -> dict:
-        old = ck.read_card(self.out) if self._keep else {}
+        old = self.old_card()
         r = self.cfg.reinforce
         names = sorted(self.vocab)
         shaping = (f"+{r.done_bonus} x (the fraction of the dishes rewarded) on the step that finishes "
                    "the episode (counter empty, dishwasher closed); the paper pays nothing for closing"
                    if r.done_bonus else "none")
         return {
-            "name": self.out.name,
+            **self.card_common(old),
             "description": old.get("description", "GNN-RL baseline checkpoint: the GNN-IL network "
                                    "trained by REINFORCE in the task domain"),
-            "model": dataclasses.asdict(self.cfg.model),
-            "d_model": self.cfg.model.d_model,
-            "parameters": sum(p.numel() for p in self.model.parameters()),
             "data": {"dir": None, "episodes": self.episodes, "decisions": self.decisions,
                      "train_preferences": names, "val_preferences": [],
                      "unseen_test_used": self.unseen_used or "none",
@@ -424,75 +416,10 @@ class ReinforceTrainer:
                        "infeasible_action": "ends the episode (no further reward)"},
             "training": {"algorithm": "reinforce", "optimizer": r.optimizer, "recipe": dataclasses.asdict(r),
                          "updates": self.update, "elapsed_s": self.elapsed, "threads": r.threads,
-                         "world_size": 1, "stop_reason": self.stop_reason, "best_val": self.best_val,
-                         "random_val": self.random_val, "val_episodes": len(self.val_specs)},
-            "commands": list(dict.fromkeys(old.get("commands", []) + [self.command])),
-            "evaluations": old.get("evaluations", {}),
-            "notes": old.get("notes", []),
+                         "world_size": 1, "device": str(self.device), "stop_reason": self.stop_reason,
+                         "best_val": self.best_val, "random_val": self.random_val,
+                         "val_episodes": len(self.val_specs)},
         }
-
-    def _write(self, improved: bool) -> None:
-        with staged_dir(self.out, keep=self._keep) as d:  # readers see the old set or the new
-            self._write_files(d, improved)
-        self._keep = True
-
-    def _write_files(self, d: Path, improved: bool) -> None:
-        if improved or not (d / ck.MODEL_FILE).exists():
-            ck.save_model(d, self.model)
-        ck.save_config(d, self.cfg)
-        ck.save_state(d, self._state())
-        ck.write_history(d, self.history, HISTORY_FIELDS)
-        fig, (a1, a2) = ck.subplots(2)
-        u = [x["update"] for x in self.history]
-        a1.plot(u, [x["train_reward_fraction"] for x in self.history], label="train (sampled)")
-        a1.plot(u, [x["val_reward_fraction"] for x in self.history], label="validation (greedy)")
-        a1.plot(u, [x["random_val_reward_fraction"] for x in self.history], "--", label="random-feasible")
-        a1.set_xlabel("update"), a1.set_ylabel("paper reward per dish"), a1.set_ylim(0, 1.02), a1.legend()
-        a2.plot(u, [x["val_done_rate"] for x in self.history], label="val finished")
-        a2.plot(u, [x["val_invalid_rate"] for x in self.history], label="val invalid action")
-        a2.plot(u, [x["entropy"] for x in self.history], label="train entropy (nats)")
-        a2.set_xlabel("update"), a2.legend()
-        ck.write_png(d / "curves.png", fig)
-        ck.write_card(d, self.card())
-
-    # ------------------------------------------------------------------ loop
-    def run(self) -> dict:
-        self._setup()
-        r = self.cfg.reinforce
-        acc: dict[str, float] = {}
-        n_acc = 0
-        bar = tqdm(total=r.max_updates, initial=self.update, desc="reinforce", unit="update",
-                   disable=not self.progress, dynamic_ncols=True)
-        start = time.perf_counter() - self.elapsed
-        while True:
-            self.stop_reason = limit_reached(self.update, self.elapsed, r.max_updates, r.max_minutes)
-            if self.stop_reason:
-                break
-            s = self.train_step()
-            for key, v in s.items():
-                acc[key] = acc.get(key, 0.0) + v
-            n_acc += 1
-            self.elapsed = time.perf_counter() - start
-            bar.update()
-            bar.set_postfix(reward=f"{acc['train_reward_fraction'] / n_acc:.3f}",
-                            val=f"{self.best_val.get('val_reward_fraction', float('nan')):.3f}")
-            if self.update % r.val_every == 0 or self.update >= r.max_updates:
-                v = self.validate()
-                self.elapsed = time.perf_counter() - start
-                row = {"update": self.update, "elapsed_s": round(self.elapsed, 1),
-                       "episodes": self.episodes, **{k: x / n_acc for k, x in acc.items()}, **v,
-                       "random_val_reward_fraction": self.random_val["val_reward_fraction"]}
-                row.pop("train_return", None)
-                self.history.append(row)
-                acc, n_acc = {}, 0
-                improved = v["val_return"] > self.best  # the shaped return per dish: what is optimised
-                if improved:
-                    self.best, self.best_val = v["val_return"], {**v, "update": self.update}
-                self._write(improved)
-        bar.close()
-        self._write(False)  # the last state, so --resume after a finished run is a no-op
-        return {"updates": self.update, "stop_reason": self.stop_reason, "best_val": self.best_val,
-                "random_val": self.random_val, "elapsed_s": self.elapsed, "out": str(self.out)}
 
 
 def run(args) -> int:
@@ -506,13 +433,14 @@ def run(args) -> int:
                             "rollouts in the task domain (pass --preferences FILE instead)")
     cfg = config_mod.load_rl(args.config) if args.config else RLConfig()
     check_outputs({"--out": args.out},
-                             {"--config": args.config, "--preferences": args.preferences},
-                             directories=("--out",))
+                  {"--config": args.config, "--preferences": args.preferences},
+                  directories=("--out",))
     with writer_lock(args.out):
         res = ReinforceTrainer(Path(args.out), cfg, training_preferences(args.preferences),
                                resume=args.resume, progress=not args.no_progress, command=command_line(),
                                config_given=args.config is not None,
-                               preferences_given=args.preferences is not None, force=args.force).run()
+                               preferences_given=args.preferences is not None, force=args.force,
+                               device=args.device).run()
     bv, rv = res["best_val"], res["random_val"]
     nan = float("nan")
     print(f"trained {res['updates']} updates in {res['elapsed_s']:.0f} s ({res['stop_reason']}); "

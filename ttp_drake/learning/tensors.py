@@ -4,8 +4,11 @@ A *sequence* is a dict of numpy arrays over its tokens (`extents` (n,3), `pose` 
 `marker` (n,), `timestep` (n,), `choosable` (n,) bool, and for training `target` (n,) bool).
 Three kinds are built here:
 
-- the prompt: for every step of the demonstration, the token it picked and, for a dish,
-  the place token it chose (the demonstration's choices, in order, with their timesteps);
+- the prompt: for every step of the demonstration, the dishes that came into view at that
+  step (marker SEEN), the token it picked and, for a dish, the place token it chose (the
+  demonstration's choices, in order, with their timesteps). Without the dishes in view, a
+  demonstration where dishes are handed over one at a time cannot tell "A before B by
+  preference" from "B was not there yet"; `counter` marks the tokens of counter dishes;
 - a pick decision: every pick token of the current observation, `<act>` last;
 - a place decision: every place token of the picked dish, `<act>` last.
 
@@ -14,6 +17,7 @@ Three kinds are built here:
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -21,7 +25,7 @@ import torch
 from torch import Tensor
 
 from ttp_drake.task.policy import DemoStep, Prompt
-from ttp_drake.task.tokens import MARKER_ACT, MARKER_PLACE, Tokens
+from ttp_drake.task.tokens import MARKER_ACT, MARKER_PLACE, MARKER_SEEN, Tokens
 
 Seq = dict[str, np.ndarray]
 
@@ -41,18 +45,39 @@ def concat(seqs: list[Seq]) -> Seq:
     if not seqs:
         return {"extents": np.zeros((0, 3), np.float32), "pose": np.zeros((0, 7), np.float32),
                 "marker": np.zeros(0, np.int64), "timestep": np.zeros(0, np.int64),
-                "choosable": np.zeros(0, bool)}
+                "choosable": np.zeros(0, bool), "counter": np.zeros(0, bool)}
     return {k: np.concatenate([s[k] for s in seqs]) for k in seqs[0]}
 
 
 def prompt_seq(prompt: Prompt) -> Seq:
-    """The demonstration's chosen tokens: pick, then place (if any), step after step."""
-    parts = []
+    """The dishes coming into view and the demonstration's chosen tokens, step after step."""
+    parts, seen = [], set()
     for st in prompt.steps:
-        parts.append(token_rows(st.pick, [st.pick_index]))
+        t = st.pick
+        new = [i for i, r in enumerate(t.refs) if t.pickable[i] and not isinstance(r, str) and r not in seen]
+        seen.update(t.refs[i] for i in new)
+        if new:
+            rows = token_rows(t, new)
+            rows["marker"] = np.full(len(new), MARKER_SEEN, np.int64)
+            rows["counter"] = np.ones(len(new), bool)
+            parts.append(rows)
+        rows = token_rows(t, [st.pick_index])
+        dish = bool(t.pickable[st.pick_index]) and not isinstance(t.refs[st.pick_index], str)
+        rows["counter"] = np.array([dish])
+        parts.append(rows)
         if st.place is not None:
-            parts.append(token_rows(st.place, [st.place_index]))
+            rows = token_rows(st.place, [st.place_index])
+            rows["counter"] = np.zeros(1, bool)
+            parts.append(rows)
     return concat(parts)
+
+
+def shift_counter(seq: Seq, offset_m: np.ndarray) -> Seq:
+    """A copy of a prompt with its counter dishes moved by `offset_m` (x, y, z): the same
+    demonstration seen in another kitchen's frame."""
+    pose = seq["pose"].copy()
+    pose[seq["counter"], :3] += np.asarray(offset_m, np.float32)
+    return {**seq, "pose": pose}
 
 
 def pick_seq(t: Tokens) -> Seq:
@@ -112,6 +137,10 @@ class TokenBatch:
     @property
     def act_index(self) -> Tensor:  # (B,) position of the last valid token (`<act>`)
         return self.valid.sum(1) - 1
+
+    def to(self, device: torch.device) -> TokenBatch:
+        return TokenBatch(*(None if f is None else f.to(device) for f in (getattr(self, k.name) for k in
+                                                                         dataclasses.fields(self))))
 
 
 def collate(seqs: list[Seq], min_len: int = 1) -> TokenBatch:

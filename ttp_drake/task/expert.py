@@ -30,7 +30,7 @@ def _distance_to_dishwasher(d: Dish) -> float:
     return math.hypot(d.pose_counter[0] - _FRONT_XY[0], d.pose_counter[1] - _FRONT_XY[1])
 
 
-def _nearest(dishes: list[Dish]) -> Dish:
+def nearest_dish(dishes: list[Dish]) -> Dish:
     return min(dishes, key=lambda d: (_distance_to_dishwasher(d), d.id))
 
 
@@ -42,7 +42,7 @@ def expert_action(state: State, pref: Preference) -> Action | None:
             waiting = [d for d in counter if d.category == cat]
             if not waiting:
                 continue
-            d = _nearest(waiting)
+            d = nearest_dish(waiting)
             free = state.remaining_candidates(rack_name, cat)
             if not free:
                 return Action("sink", d.id)
@@ -55,7 +55,7 @@ def expert_action(state: State, pref: Preference) -> Action | None:
                 return Action("toggle", rack_name)
             return Action("place", d.id, rack_name, free[0].index)
     if counter:
-        return Action("sink", _nearest(counter).id)
+        return Action("sink", nearest_dish(counter).id)
     for rack_name in ("top", "bottom"):
         if state.rack_out[rack_name]:
             return Action("toggle", rack_name)

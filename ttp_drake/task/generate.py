@@ -28,6 +28,7 @@ from ttp_drake.errors import UserError, short
 from ttp_drake.io import read_json, write_json_atomic, write_text_atomic
 from ttp_drake.outputs import writer_lock
 from ttp_drake.task import preferences as prefs_mod
+from ttp_drake.task.demonstrations import record_person
 from ttp_drake.task.preferences import Preference
 from ttp_drake.task.scenes import DISHES_RANGE, random_scene
 from ttp_drake.task.session import Session, record_expert
@@ -52,7 +53,11 @@ def session_path(out_dir: Path, pref: Preference, index: int) -> Path:
 
 def make_session(pref: Preference, index: int, setting: str, seed: int,
                  scene_kind: str | None = None):
+    """One session: the expert in `setting`, or (`setting` "person") the person demonstrator
+    of `task.demonstrations`, who draws their own visibility and number of dishes."""
     rng = session_rng(seed, pref, index)
+    if setting == "person":
+        return record_person(pref, rng, seed=seed)
     lo, hi = DISHES_RANGE[scene_kind or setting]
     initial = random_scene(rng, int(rng.integers(lo, hi + 1)))
     return record_expert(initial, pref, setting, rng, seed=seed)
@@ -74,8 +79,9 @@ def _job(args) -> int:
         except UserError:
             damaged = 1
         else:
-            if (old.seed, old.setting, old.preference.canonical_name) != (seed, setting, pref.canonical_name):
-                raise UserError(f"{path}: was generated with seed {old.seed}, setting {old.setting}, "
+            kind = "person" if old.source == "person" else old.setting  # a person draws the visibility
+            if (old.seed, kind, old.preference.canonical_name) != (seed, setting, pref.canonical_name):
+                raise UserError(f"{path}: was generated with seed {old.seed}, setting {kind}, "
                                 f"preference {old.preference.canonical_name}; this run has seed {seed}, "
                                 f"setting {setting}: choose another --out or start afresh")
             return 0

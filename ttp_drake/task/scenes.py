@@ -20,15 +20,20 @@ def counter_pose(x: float, y: float, yaw: float, category_name: str) -> tuple[fl
     return (x, y, z, *layout.yaw_quaternion(yaw))
 
 
-def random_scene(rng: np.random.Generator, num_dishes: int, margin_m: float = 0.01) -> State:
-    """`num_dishes` dishes (at most 5 per category) at random free spots on the counter.
+def random_scene(rng: np.random.Generator, num_dishes: int, margin_m: float = 0.01,
+                 categories=None) -> State:
+    """`num_dishes` dishes (at most 5 per category; of `categories` only if given, then at most
+    5 per category of them) at random free spots on the counter.
 
     Dishes are axis-aligned (yaw a multiple of 90 degrees); each takes a uniformly random
     spot among the free ones on a 2 cm grid, largest dishes first.
     """
-    if not 1 <= num_dishes <= MAX_PER_CATEGORY * len(CATEGORY_NAMES):
-        raise ValueError(f"num_dishes must be 1..{MAX_PER_CATEGORY * len(CATEGORY_NAMES)}")
-    pool = [c for c in CATEGORY_NAMES for _ in range(MAX_PER_CATEGORY)]
+    cats_in = CATEGORY_NAMES if categories is None else [c for c in CATEGORY_NAMES if c in set(categories)]
+    if categories is not None:
+        num_dishes = min(num_dishes, MAX_PER_CATEGORY * len(cats_in))
+    if not 1 <= num_dishes <= MAX_PER_CATEGORY * len(cats_in):
+        raise ValueError(f"num_dishes must be 1..{MAX_PER_CATEGORY * len(cats_in)}")
+    pool = [c for c in cats_in for _ in range(MAX_PER_CATEGORY)]
     c = layout.COUNTER
     gx, gy = np.meshgrid(np.arange(c.x_min, c.x_max, GRID_M), np.arange(c.y_min, c.y_max, GRID_M))
     gx, gy = gx.ravel(), gy.ravel()

@@ -10,6 +10,7 @@ atomically (temporary file, then rename).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -220,16 +221,25 @@ def _replay_check(session: Session, where: str) -> None:
         raise UserError(f"{where}: final_state: does not follow from the last action")
 
 
-def record_expert(initial: State, pref: Preference, setting: str, rng: np.random.Generator,
-                  seed: int | None = None) -> Session:
-    """Run the expert on a scene and record every step. Raises if it leaves dishes behind."""
+def record_policy(initial: State, pref: Preference, setting: str, rng: np.random.Generator,
+                  act: Callable[[State], Action | None], seed: int | None = None,
+                  source: str = "expert") -> Session:
+    """Run a demonstrator (`act`: state -> next action, None when finished) on a scene and
+    record every step. `rng` draws the order of appearance in `dynamic`. Raises if it leaves
+    dishes behind."""
     ep = Episode.start(initial, setting, rng)
-    session = Session(setting, pref, ep.state.copy(), seed=seed)
+    session = Session(setting, pref, ep.state.copy(), seed=seed, source=source)
     while not ep.done:
-        a = expert_action(ep.state, pref)
+        a = act(ep.state)
         if a is None or ep.out_of_steps:
-            raise RuntimeError(f"expert stopped after {ep.steps} steps with the episode unfinished")
+            raise RuntimeError(f"{source} stopped after {ep.steps} steps with the episode unfinished")
         session.steps.append(Step(ep.state.copy(), a))
         ep.step(a)
     session.final_state = ep.state.copy()
     return session
+
+
+def record_expert(initial: State, pref: Preference, setting: str, rng: np.random.Generator,
+                  seed: int | None = None) -> Session:
+    """Run the expert on a scene and record every step. Raises if it leaves dishes behind."""
+    return record_policy(initial, pref, setting, rng, lambda s: expert_action(s, pref), seed)

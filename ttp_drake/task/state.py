@@ -8,7 +8,7 @@ dish removes every candidate whose footprint overlaps it. An infeasible action r
 
 from __future__ import annotations
 
-import copy
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -75,7 +75,9 @@ class State:
     rack_out: dict[str, bool] = field(default_factory=lambda: {"top": False, "bottom": False})
 
     def copy(self) -> State:
-        return copy.deepcopy(self)
+        # Every field of a Dish is immutable (tuples, strings, numbers): a shallow copy of
+        # each is a deep copy, at a tenth of copy.deepcopy's cost.
+        return State([dataclasses.replace(d) for d in self.dishes], self.door_open, dict(self.rack_out))
 
     # --- queries -------------------------------------------------------------------
     def dish(self, dish_id: int) -> Dish:

@@ -15,12 +15,36 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ttp_drake.task import layout
-from ttp_drake.task.categories import extents_m
+from ttp_drake.task.categories import CATEGORY_NAMES, extents_m
+from ttp_drake.task.episode import MAX_STEPS
 from ttp_drake.task.layout import RACKS
 from ttp_drake.task.state import Action, State
 
 MARKER_PAD, MARKER_OBJECT, MARKER_PLACE, MARKER_ACT = 0, 1, 2, 3
+# In a prompt only: a dish coming into view (every dish at the first step in full visibility;
+# one at a time when they are handed over), so the encoder knows what the person chose among.
+MARKER_SEEN = 4
 DISHWASHER_PARTS: tuple[str, ...] = ("door", "top", "bottom")
+
+
+@dataclass(frozen=True)
+class TokenSpec:
+    """What a network reading these tokens is given: the width of each attribute, the
+    number of markers, the longest episode, and the bounding boxes that occur (every
+    category's, then the door's and a rack's), for a model that labels them."""
+
+    extents_dim: int
+    pose_dim: int
+    num_markers: int
+    max_steps: int
+    known_extents: tuple[tuple[float, ...], ...]
+
+
+def token_spec() -> TokenSpec:
+    known = [tuple(float(v) for v in extents_m(c)) for c in CATEGORY_NAMES]
+    known += [tuple(layout.DOOR_EXTENTS_M), tuple(layout.RACK_EXTENTS_M)]
+    return TokenSpec(extents_dim=3, pose_dim=7, num_markers=5, max_steps=max(MAX_STEPS.values()),
+                     known_extents=tuple(known))
 
 
 @dataclass
