@@ -22,7 +22,6 @@ def run(args) -> dict:
 
     from ttp_drake.learning.evaluate import LearnedPolicy
     from ttp_drake.task import preferences
-    from ttp_drake.task.demonstrations import fitting_scene
     from ttp_drake.task.policy import History, Prompt, prompt_from_steps
     from ttp_drake.task.scenes import random_scene
     from ttp_drake.task.session import record_expert

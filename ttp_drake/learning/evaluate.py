@@ -367,7 +367,8 @@ def run(args) -> int:
 
         with writer_lock(args.checkpoint), staged_dir(args.checkpoint) as d:  # card.json and .md as one
             card = ck.read_card(Path(args.checkpoint))
-            key = args.setting if args.prompt_style == "expert_full" else f"{args.setting}/{args.prompt_style}"
+            style = args.prompt_style
+            key = args.setting if style == "expert_full" else f"{args.setting}/{style}"
             card.setdefault("evaluations", {})[key] = {
                 "command": rep["command"], "policies": rep["policies"],
                 "num_preferences": rep["num_preferences"],
