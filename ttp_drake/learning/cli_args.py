@@ -97,7 +97,8 @@ def add_study_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--eval-episodes", type=COUNT, default=2, help="episodes per evaluation preference")
     p.add_argument("--workers", type=THREADS, default=2, help="local worker processes (cells at once)")
     p.add_argument("--ray", metavar="ADDRESS", help="run the cells as tasks on this Ray cluster instead "
-                   "(pip install 'ttp-drake[ray]'; local: start one on this machine for the run)")
+                   "(pip install 'ttp-drake[ray]'; local: start one on this machine for the run; "
+                   "default: none, --workers local processes)")
     p.add_argument("--max-cells", type=int_in(0), default=0, help="run only the first N cells of the grid "
                    "(0: all)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
