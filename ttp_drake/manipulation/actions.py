@@ -38,7 +38,7 @@ def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q
     """The primitive (its name and joint plan) that carries out `action`; CannotExecute if none.
     `skip_grasps`: how many of the best grasps of this dish already missed (tried last).
     `grasps`: those the point-cloud selector found on the dish (`GraspSelectorSystem`), tried
-    first; the category pinches on its perceived pose follow them."""
+    after the category pinches on its perceived pose."""
     door, top, bottom = (float(v) for v in dishwasher_q[:3])
     if action.kind == "toggle":
         if action.target == "door":
@@ -50,8 +50,10 @@ def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q
         verb = "push in" if goal == 0.0 else "pull out"
         return f"{verb} the {action.target} rack", P.move_rack(model, q_now, t0_s, action.target, out, goal)
     od = next(o for o in perceived.observation.dishes if o.ref == int(action.target))
-    cands = list(grasps or []) + G.select_grasps(model, od.category, od.pose_W, q_now,
-                                                 obstacles(perceived, od.ref), top_k=8)
+    # The category pinches first: in physics they picked 12 of 12 dishes where the cloud's
+    # antipodal grasps picked 10 (`ttp-drake bench grasps`); the cloud's follow them.
+    cands = G.select_grasps(model, od.category, od.pose_W, q_now, obstacles(perceived, od.ref),
+                            top_k=8) + list(grasps or [])
     k = skip_grasps % len(cands) if cands else 0
     cands = cands[k:] + cands[:k]
     if not cands:
