@@ -35,6 +35,8 @@ train:
   batch_pairs: 8
   decisions_per_pair: 4
   pick_target: category
+  prompt_shift_m: 0.0
+  prompt_shift_fraction: 0.0
   max_updates: 100000
   max_minutes: 5.0
   val_every: 250
