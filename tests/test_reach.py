@@ -9,7 +9,7 @@ import pytest
 from ttp_drake.cli import main
 from ttp_drake.manipulation import reach
 from ttp_drake.task import layout
-from ttp_drake.task.scenes import random_scene
+from ttp_drake.task.scenes import counter_pose, random_scene
 
 
 @pytest.mark.slow
@@ -39,9 +39,9 @@ def test_the_audit_sees_an_unreachable_place():
     """A counter cell far outside the arm's reach is reported as not reached (the audit can
     fail)."""
     cell = reach.Workcell()
-    far = reach._counter_pose("cup", 1.6, -1.6)
+    far = counter_pose(1.6, -1.6, 0.0, "cup")
     assert not reach._any_pinch(cell, "cup", far, reach.DOOR_OPEN_Q)
-    near = reach._counter_pose("cup", *reach._PICK_XY)
+    near = counter_pose(*reach._PICK_XY, 0.0, "cup")
     assert reach._any_pinch(cell, "cup", near, reach.DOOR_OPEN_Q)
 
 

@@ -25,7 +25,8 @@ from ttp_drake.manipulation import grasps as G
 from ttp_drake.manipulation import primitives as P
 from ttp_drake.scene import motions, panda
 from ttp_drake.task import layout
-from ttp_drake.task.categories import CATEGORY_NAMES, category
+from ttp_drake.task.categories import CATEGORY_NAMES
+from ttp_drake.task.scenes import counter_pose
 
 ENV_PADDING_M = 0.005  # links and hand keep this far from the furniture
 EDGE_STEP_RAD = 0.05
@@ -205,16 +206,11 @@ def audit_counter(cell: Workcell, spacing_m: float) -> ReachSet:
     for x, y in counter_cells(spacing_m):
         ok = True
         for cat in COUNTER_PROBES:  # every yaw the generator makes is a turn of these pinches
-            ok = ok and _any_pinch(cell, cat, _counter_pose(cat, x, y), DOOR_OPEN_Q)
+            ok = ok and _any_pinch(cell, cat, counter_pose(x, y, 0.0, cat), DOOR_OPEN_Q)
         out.labels.append(f"({x:.2f}, {y:.2f})")
         out.points_W.append((x, y, layout.COUNTER_TOP_Z_M))
         out.reached.append(ok)
     return out
-
-
-def _counter_pose(category_name: str, x: float, y: float, yaw: float = 0.0) -> np.ndarray:
-    z = layout.COUNTER_TOP_Z_M + category(category_name).half_extents_m[2]
-    return np.array([x, y, z, *layout.yaw_quaternion(yaw)])
 
 
 # Where a dish is picked for the rack audit: the middle of the spawn area, near the arm.
@@ -224,7 +220,7 @@ _PICK_XY = (layout.ROBOT_BASE_XYZ_M[0], layout.ROBOT_BASE_XYZ_M[1] - 0.35)
 def place_paths(category_name: str, cand: layout.Candidate) -> list[list[RigidTransform]]:
     """For each pinch of a dish picked on the counter, the hand's path onto the candidate
     (as `primitives.pick_and_place` computes it), approach first."""
-    pose = _counter_pose(category_name, *_PICK_XY)
+    pose = counter_pose(*_PICK_XY, 0.0, category_name)
     target = layout.dish_in_rack_pose_W(cand, True)
     target[0] += layout.rack(cand.rack).travel_m - P.RACK_PULL_M
     out = []
@@ -304,7 +300,7 @@ def audit_door_closing(cell: Workcell, steps: int) -> ReachSet:
 def audit_sink(cell: Workcell) -> ReachSet:
     out = ReachSet("sink drop")
     for cat in CATEGORY_NAMES:
-        pose = _counter_pose(cat, *_PICK_XY)
+        pose = counter_pose(*_PICK_XY, 0.0, cat)
         ok = False
         for X_WG in G.pinch_poses(cat, pose):
             X_drop = P.sink_drop_pose(pose, X_WG)
