@@ -17,7 +17,11 @@ KEYS = ("packing_efficiency", "inverse_edit_distance", "temporal_efficiency", "c
         "invalid_rate", "failure_rate")
 LABEL = {"more_objects": "more_objects (15-18 dishes)", "dynamic": "dynamic (partial visibility)"}
 STYLES = ("expert_full", "dynamic", "crowded", "person", "imported")
-TARGETS = {"packing_efficiency": 0.98, "inverse_edit_distance": 0.95, "temporal_efficiency": 0.95}
+# The styles table adds the edit distance to the closest plan the prompt allows (evaluate's
+# consistent_inverse_edit_distance; docs/prompts.md), after the paper's.
+STYLE_KEYS = (*KEYS[:2], "consistent_inverse_edit_distance", *KEYS[2:])
+TARGETS = {"packing_efficiency": 0.98, "inverse_edit_distance": 0.95, "temporal_efficiency": 0.95,
+           "consistent_inverse_edit_distance": 0.95}
 
 
 def load() -> dict[str, dict]:
@@ -50,9 +54,9 @@ def short(reports: dict[str, dict]) -> str:
 
 def styles() -> str:
     """One row per prompt style and setting (the TTP; `eval_<setting>.json` is expert_full);
-    a metric below its target (PE 0.98, inverse edit 0.95, TE 0.95) is in bold."""
-    rows = ["| prompt style | setting | episodes | PE | inv. edit | TE | cat. acc. | invalid | failed |",
-            "|---|---|---|---|---|---|---|---|---|"]
+    a metric below its target (PE 0.98, both inverse edits 0.95, TE 0.95) is in bold."""
+    rows = ["| prompt style | setting | episodes | PE | inv. edit | consistent inv. edit | TE | cat. acc. "
+            "| invalid | failed |", "|---|---|---|---|---|---|---|---|---|---|"]
     for st in STYLES:
         for s in SETTINGS:
             f = RESULTS / (f"eval_{s}.json" if st == "expert_full" else f"eval_{s}_{st}.json")
@@ -61,9 +65,11 @@ def styles() -> str:
             p = json.loads(f.read_text())["policies"]["ttp"]
 
             def cell(k, p=p):
+                if k not in p:  # a report written before the metric existed
+                    return "-"
                 v = f"{p[k]:.3f}"
                 return f"**{v}**" if p[k] < TARGETS.get(k, 0.0) else v
-            rows.append(f"| {st} | {s} | {p['episodes']} | " + " | ".join(cell(k) for k in KEYS) + " |")
+            rows.append(f"| {st} | {s} | {p['episodes']} | " + " | ".join(cell(k) for k in STYLE_KEYS) + " |")
     return "\n".join(rows)
 
 

@@ -98,10 +98,14 @@ def test_evaluate_command_writes_the_report(ckpt, tmp_path):
         assert 0.0 <= rep[k] <= 1.0
     assert set(rep["policies"]) == {"ttp", "expert", "random"}
     assert rep["policies"]["expert"]["packing_efficiency"] == 1.0
+    assert rep["policies"]["expert"]["consistent_inverse_edit_distance"] == 1.0
+    # next to the paper's number, never instead of it; never below it (the expert's own prompts)
+    assert rep["consistent_inverse_edit_distance"] >= rep["inverse_edit_distance"]
     assert len(rep["per_preference"]) == 2 and rep["preferences_trained_on"] == 0
     card = json.loads((ckpt / "card.json").read_text())
     assert "more_objects" in card["evaluations"]
-    assert "more_objects" in (ckpt / "card.md").read_text()
+    md = (ckpt / "card.md").read_text()
+    assert "more_objects" in md and "| inverse_edit_distance | consistent_inverse_edit_distance |" in md
 
 
 def test_evaluate_any_preference_file(ckpt, tmp_path):

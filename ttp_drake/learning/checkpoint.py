@@ -186,6 +186,8 @@ def write_card(out: Path, card: dict) -> None:
 
 
 def _fmt(v) -> str:
+    if v is None:  # a metric the evaluation that wrote this row did not compute
+        return "-"
     return f"{v:.4f}" if isinstance(v, float) else str(v)
 
 
@@ -206,8 +208,8 @@ def card_markdown(card: dict) -> str:
         lines += ["## Commands", ""] + [f"    {c}" for c in cmds] + [""]
     ev = card.get("evaluations", {})
     if ev:
-        keys = ["packing_efficiency", "inverse_edit_distance", "temporal_efficiency",
-                "category_accuracy", "invalid_rate"]
+        keys = ["packing_efficiency", "inverse_edit_distance", "consistent_inverse_edit_distance",
+                "temporal_efficiency", "category_accuracy", "invalid_rate"]
         lines += ["## Evaluation (closed loop, `ttp-drake evaluate`)", "",
                   "| setting | policy | episodes | " + " | ".join(keys) + " |",
                   "|---|---|---|" + "---|" * len(keys)]

@@ -9,6 +9,13 @@ appearance in `dynamic`); category accuracy is teacher-forced along the expert's
 An invalid action (a toggle the rules forbid) ends the episode as a failure, counted in
 `invalid_rate`, never repaired; so does running out of steps.
 
+Next to the paper's inverse edit distance, `consistent_inverse_edit_distance` scores each
+episode against the closest of the expert's plans for every preference of the Table 1 space
+that agrees with what the prompt shows (`ttp_drake.task.evidence`): where a prompt does not
+show an order (a dish handed over later, a category it lacks or only drops in the sink), no
+planner can know it, and the paper's number counts that against the planner. Each report
+also gives `consistent_preferences`, the mean number of such preferences per prompt.
+
 Settings: `seen` (the training preferences, new scenes), `unseen_preferences` (held-out
 preferences, never trained on), `more_objects` (held-out preferences, 15-20 dishes: more
 than training ever had), `dynamic` (held-out preferences, partial visibility: dishes appear
@@ -35,6 +42,7 @@ from ttp_drake.learning.config import ModelConfig
 from ttp_drake.learning.device import resolve
 from ttp_drake.learning.tensors import collate, pick_seq, place_seq, prompt_seq
 from ttp_drake.task import demonstrations as demos
+from ttp_drake.task import evidence as ev_mod
 from ttp_drake.task import metrics as M
 from ttp_drake.task import preferences as prefs_mod
 from ttp_drake.task.policy import (
@@ -53,6 +61,8 @@ from ttp_drake.task.session import Session, record_expert
 from ttp_drake.task.state import Action, State
 from ttp_drake.task.tokens import Tokens, observe, pick_tokens
 
+# Beside the paper's metrics (`M.METRIC_KEYS`), averaged the same way.
+EXTRA_KEYS = ("consistent_inverse_edit_distance", "consistent_preferences")
 SCENE_KIND = {"seen": "full", "unseen_preferences": "full", "more_objects": "more_objects",
               "dynamic": "dynamic"}
 
@@ -195,6 +205,8 @@ class Case:
     expert: Session
     appear_seed: int
     prompt_source: str = ""  # the session file of an `imported:` prompt
+    consistent_preferences: int = 1  # of the Table 1 space, agreeing with what the prompt shows
+    consistent_plans: list[list[str]] | None = None  # the expert's plans for them on the situation
 
 
 def situation_of(setting: str, rng: np.random.Generator, categories=None) -> State:
@@ -204,11 +216,13 @@ def situation_of(setting: str, rng: np.random.Generator, categories=None) -> Sta
     return demos.fitting_scene(rng, int(rng.integers(lo, hi + 1)), categories)
 
 
-def _case(p: Preference, e: int, prompt: Prompt, situation: State, setting: str,
+def _case(p: Preference, e: int, prompt: Prompt, demo: Session, situation: State, setting: str,
           rng: np.random.Generator, source: str = "") -> Case:
     appear_seed = int(rng.integers(2**31))
     expert = record_expert(situation, p, env_of(setting), np.random.default_rng(appear_seed))
-    return Case(p, e, prompt, situation, expert, appear_seed, source)
+    shown = ev_mod.shown([st.state for st in demo.steps], demo.actions)
+    n, plans = ev_mod.consistent_plans(shown, situation, env_of(setting), appear_seed, p, prefs_mod.space())
+    return Case(p, e, prompt, situation, expert, appear_seed, source, n, plans)
 
 
 def make_cases(prefs: Sequence[Preference], episodes: int, setting: str, seed: int,
@@ -225,15 +239,16 @@ def make_cases(prefs: Sequence[Preference], episodes: int, setting: str, seed: i
                            if st.action.kind != "toggle"})
             for e in range(episodes):
                 rng = np.random.default_rng([seed, zlib.crc32(rel.encode()), e, 991])
-                cases.append(_case(sess.preference, e, prompt, situation_of(setting, rng, cats), setting, rng,
-                                   str(path)))
+                situation = situation_of(setting, rng, cats)
+                cases.append(_case(sess.preference, e, prompt, sess, situation, setting, rng, str(path)))
         return cases
     demos.check_style(prompt_style)
     for p in prefs:
         for e in range(episodes):
             rng = np.random.default_rng([seed, zlib.crc32(p.canonical_name.encode()), e, 991])
             demo = demos.demonstrate(prompt_style, p, rng)
-            cases.append(_case(p, e, prompt_from_session(demo), situation_of(setting, rng), setting, rng))
+            cases.append(_case(p, e, prompt_from_session(demo), demo, situation_of(setting, rng), setting,
+                               rng))
     return cases
 
 
@@ -247,6 +262,10 @@ def evaluate_policy(policy, cases: Sequence[Case], setting: str) -> dict:
     for c, r, a in zip(cases, results, accs):
         et = M.Trace([M.action_symbol(s.state, s.action) for s in c.expert.steps], c.expert.final_state)
         m = M.episode_metrics(c.preference, et, r.trace)
+        plans = c.consistent_plans if c.consistent_plans is not None else [et.symbols]
+        m["consistent_inverse_edit_distance"] = max(M.inverse_edit_distance(t, r.trace.symbols)
+                                                    for t in plans)
+        m["consistent_preferences"] = c.consistent_preferences
         rows.append({"preference": c.preference.canonical_name, "episode": c.episode,
                      **({"prompt": c.prompt_source} if c.prompt_source else {}), **m,
                      "category_accuracy": a, "invalid": r.invalid,
@@ -259,7 +278,7 @@ def summarize(rows: list[dict]) -> dict:
     def mean(rs, k):
         return float(np.mean([r[k] for r in rs])) if rs else float("nan")
 
-    out = {k: mean(rows, k) for k in M.METRIC_KEYS}
+    out = {k: mean(rows, k) for k in (*M.METRIC_KEYS, *EXTRA_KEYS)}
     out["invalid_rate"] = mean([{"v": float(r["invalid"])} for r in rows], "v")
     out["failure_rate"] = mean([{"v": float(r["failure"] is not None)} for r in rows], "v")
     out["episodes"] = len(rows)
@@ -267,7 +286,7 @@ def summarize(rows: list[dict]) -> dict:
     for r in rows:
         per.setdefault(r["preference"], []).append(r)
     out["per_preference"] = [
-        {"preference": p, **{k: mean(rs, k) for k in M.METRIC_KEYS},
+        {"preference": p, **{k: mean(rs, k) for k in (*M.METRIC_KEYS, *EXTRA_KEYS)},
          "invalid": sum(r["invalid"] for r in rs), "failures": sum(r["failure"] is not None for r in rs),
          "episodes": len(rs)}
         for p, rs in per.items()]
@@ -328,7 +347,7 @@ def evaluate(checkpoint: str | Path, setting: str, preferences_file: str | None 
         "setting": setting, "prompt_style": prompt_style, "checkpoint": str(checkpoint), "seed": seed,
         "num_preferences": len(prefs), "episodes_per_preference": episodes,
         "preferences_trained_on": sum(p.canonical_name in trained for p in prefs),
-        **{k: main[k] for k in M.METRIC_KEYS}, "invalid_rate": main["invalid_rate"],
+        **{k: main[k] for k in (*M.METRIC_KEYS, *EXTRA_KEYS)}, "invalid_rate": main["invalid_rate"],
         "failure_rate": main["failure_rate"], "episodes": main["episodes"],
         "per_preference": main["per_preference"],
         "policies": {n: {k: v for k, v in r.items() if k not in ("per_preference", "episodes_detail")}
@@ -352,13 +371,13 @@ def run(args) -> int:
                    args.gnn_rl_checkpoint, args.prompt_style, args.device)
     rep["command"] = "ttp-drake evaluate " + " ".join(shlex.quote(a) for a in sys.argv[2:]) \
         if len(sys.argv) > 1 and sys.argv[1] == "evaluate" else "ttp-drake evaluate"
-    keys = list(M.METRIC_KEYS) + ["invalid_rate", "failure_rate"]
+    keys = list(M.METRIC_KEYS) + ["consistent_inverse_edit_distance", "invalid_rate", "failure_rate"]
     print(f"setting {rep['setting']}, prompt style {rep['prompt_style']}: {rep['num_preferences']} "
           f"preferences, {rep['episodes']} episodes ({rep['preferences_trained_on']} of the "
           f"preferences were trained on)")
-    print(f"{'policy':<10}" + "".join(f"{k:>24}" for k in keys))
+    print(f"{'policy':<10}" + "".join(f"{k:>{len(k) + 2}}" for k in keys))
     for name, r in rep["policies"].items():
-        print(f"{name:<10}" + "".join(f"{r[k]:>24.4f}" for k in keys))
+        print(f"{name:<10}" + "".join(f"{r[k]:>{len(k) + 2}.4f}" for k in keys))
     if args.json:
         write_json_atomic(args.json, rep)
         print(f"report written to {args.json}")
