@@ -169,3 +169,33 @@ def test_bad_config_file_exits_2_naming_the_key(tmp_path, capsys, data):
     assert cli.main(["train", "--data", str(data), "--out", str(tmp_path / "o"), "--config", str(bad)]) == 2
     err = capsys.readouterr().err
     assert "train.optimiser" in err and str(bad) in err
+
+
+def test_init_fine_tunes_from_a_checkpoints_weights(data, tmp_path, capsys):
+    import dataclasses
+
+    from ttp_drake import cli
+
+    base = tmp_path / "base"
+    Trainer(data, base, tiny_config(max_updates=20, val_every=10), progress=False).run()
+    start = load_file(base / "model.safetensors")
+    # a step too small to move the weights: the run starts where the checkpoint is
+    ft = tmp_path / "ft"
+    Trainer(data, ft, tiny_config(max_updates=5, val_every=5, lr=1e-12), progress=False, init=base).run()
+    got = torch.load(ft / "trainer_state.pt", weights_only=True)["model"]
+    assert set(got) == set(start)
+    for k in start:
+        assert torch.allclose(got[k], start[k], atol=1e-6), k
+    assert json.loads((ft / "card.json").read_text())["initialised_from"] == str(base)
+    # without --config the checkpoint's model is the run's; a config naming another model is refused
+    free = tmp_path / "free"
+    tr = Trainer(data, free, C.Config(train=tiny_config(max_updates=2, val_every=2).train), progress=False,
+                 config_given=False, init=base)
+    tr.run()
+    assert tr.cfg.model == tiny_config().model
+    other = tiny_config(max_updates=2)
+    other.model = dataclasses.replace(other.model, ff_dim=32)
+    with pytest.raises(UserError, match=r"--init: .*ff_dim = 64.*32"):
+        Trainer(data, tmp_path / "other", other, progress=False, init=base).run()
+    assert cli.main(["train", "--data", str(data), "--out", str(ft), "--init", str(base), "--resume"]) == 2
+    assert "not with --resume" in capsys.readouterr().err

@@ -19,6 +19,9 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
                    "imitation only, and needed there (default: none)")
     p.add_argument("--out", required=True, help="checkpoint directory to write")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoint's trainer state")
+    p.add_argument("--init", metavar="CKPT", help="start a new run from this checkpoint's weights and model "
+                   "config, with a fresh optimiser (fine-tuning, e.g. models/ttp on a new kitchen's "
+                   "sessions; default: random weights)")
     p.add_argument("--force", action="store_true",
                    help="start a new run even if --out holds files (a checkpoint made elsewhere, or "
                         "another run); they are replaced as a set")

@@ -69,15 +69,17 @@ class TrainingLoop:
 
     def __init__(self, out_dir: str | Path, cfg, resume: bool = False, progress: bool = True,
                  command: str | None = None, config_given: bool = True, on_validation=None,
-                 device: str | torch.device = "cpu", force: bool = False):
+                 device: str | torch.device = "cpu", force: bool = False, init: str | Path | None = None):
         """`on_validation(loop, row) -> bool`, if given, runs after every validation (the
         training benchmark's closed-loop checks); its time is not counted as training time;
-        returning True stops the run."""
+        returning True stops the run. `init`: a checkpoint whose weights (and model config) a new
+        run starts from, with a fresh optimiser (`--init`: fine-tuning)."""
         self.out, self.cfg, self.resume, self.progress = Path(out_dir), cfg, resume, progress
         self.command = command or command_line()
         self.config_given, self.on_validation = config_given, on_validation
         self.device = resolve(device)
         self.force = force  # a new run may replace the files of `out`
+        self.init = Path(init) if init else None
         self._keep = resume  # the next write keeps `out`'s files (always, after the first)
         self.callback_s = 0.0
         self.rank, self.world = 0, 1
@@ -141,9 +143,16 @@ class TrainingLoop:
                 setattr(self.cfg, self.section, dataclasses.replace(
                     self.recipe, **{k: getattr(given, k) for k in self.stop_fields}))
         torch.set_num_threads(self.recipe.threads)
+        start = self._init_model() if state is None and self.init is not None else None
         self.prepare(state)
         torch.manual_seed(self.recipe.seed)
         self.model = build(self.cfg.model).to(self.device)
+        if start is not None:
+            try:
+                self.model.load_state_dict(start)
+            except RuntimeError as e:  # e.g. a GNN whose preference vocabulary the data changes
+                raise UserError(f"--init: {self.init}: its weights do not fit this run's model: "
+                                f"{str(e).splitlines()[0][:200]}") from None
         self.opt = make_optimizer(self.model.parameters(), self.recipe)
         self.sched = self.make_scheduler()
         self.update, self.elapsed, self.best, self.bad = 0, 0.0, -math.inf, 0
@@ -161,6 +170,18 @@ class TrainingLoop:
             self.history = [dict(r) for r in state["history"]]
             torch.set_rng_state(state["torch_rng"])
             self.restore(state)
+
+    def _init_model(self) -> dict:
+        """The `--init` checkpoint's weights; its model config becomes the run's (a config file
+        given must agree with it)."""
+        model, mcfg, _card = ck.load_model(self.init)
+        if self.config_given and mcfg != self.cfg.model:
+            k = next(f.name for f in dataclasses.fields(mcfg)
+                     if getattr(mcfg, f.name) != getattr(self.cfg.model, f.name))
+            raise UserError(f"--init: {self.init}: its model has {k} = {getattr(mcfg, k)!r}, --config's "
+                            f"model: section {getattr(self.cfg.model, k)!r} (fine-tuning keeps the model)")
+        self.cfg.model = mcfg
+        return model.state_dict()
 
     # ------------------------------------------------------------------ steps
     def train_step(self) -> dict[str, float]:
@@ -219,6 +240,7 @@ class TrainingLoop:
             "commands": list(dict.fromkeys(old.get("commands", []) + [self.command])),
             "evaluations": old.get("evaluations", {}),
             "notes": old.get("notes", []),
+            **({"initialised_from": str(self.init)} if self.init else {}),
         }
 
     # ------------------------------------------------------------------ loop

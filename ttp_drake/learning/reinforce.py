@@ -306,8 +306,9 @@ class ReinforceTrainer(TrainingLoop):
     def __init__(self, out: str | Path, cfg: RLConfig, preferences: list[Preference], resume: bool = False,
                  progress: bool = True, command: str = "", config_given: bool = True,
                  preferences_given: bool = False, force: bool = False,
-                 device: str | torch.device = "cpu"):
-        super().__init__(out, cfg, resume, progress, command or None, config_given, None, device, force)
+                 device: str | torch.device = "cpu", init: str | Path | None = None):
+        super().__init__(out, cfg, resume, progress, command or None, config_given, None, device, force,
+                         init)
         self.preferences = list(preferences)
         self.preferences_given = preferences_given
 
@@ -433,14 +434,14 @@ def run(args) -> int:
                             "rollouts in the task domain (pass --preferences FILE instead)")
     cfg = config_mod.load_rl(args.config) if args.config else RLConfig()
     check_outputs({"--out": args.out},
-                  {"--config": args.config, "--preferences": args.preferences},
+                  {"--config": args.config, "--preferences": args.preferences, "--init": args.init},
                   directories=("--out",))
     with writer_lock(args.out):
         res = ReinforceTrainer(Path(args.out), cfg, training_preferences(args.preferences),
                                resume=args.resume, progress=not args.no_progress, command=command_line(),
                                config_given=args.config is not None,
                                preferences_given=args.preferences is not None, force=args.force,
-                               device=args.device).run()
+                               device=args.device, init=args.init).run()
     bv, rv = res["best_val"], res["random_val"]
     nan = float("nan")
     print(f"trained {res['updates']} updates in {res['elapsed_s']:.0f} s ({res['stop_reason']}); "

@@ -8,7 +8,8 @@ accuracy on fixed prompt-situation pairs), the best weights to `model.safetensor
 trainer state to `trainer_state.pt`, the curves to `history.csv` and `curves.png`, and the
 card; all atomic. `--resume` continues from `trainer_state.pt` with the model, optimiser,
 scheduler, RNG and position in the data stream as they were, so a resumed run performs the
-same updates as an uninterrupted one.
+same updates as an uninterrupted one. `--init CKPT` starts a new run from another
+checkpoint's weights and model config (fine-tuning) with a fresh optimiser and schedule.
 """
 
 from __future__ import annotations
@@ -93,10 +94,10 @@ class Trainer(TrainingLoop):
     def __init__(self, data_dir: str | Path, out_dir: str | Path, cfg: Config, resume: bool = False,
                  progress: bool = True, command: str | None = None, config_given: bool = True,
                  on_validation=None, samples=None, force: bool = False,
-                 device: str | torch.device = "cpu"):
+                 device: str | torch.device = "cpu", init: str | Path | None = None):
         """`samples`: sessions loaded already (the ablations and the scaling study reuse them)."""
         super().__init__(out_dir, cfg, resume, progress, command, config_given, on_validation, device,
-                         force)
+                         force, init)
         self.data_dir = Path(data_dir)
         self._samples = samples
         self.world = int(os.environ.get("WORLD_SIZE", "1"))
@@ -227,6 +228,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args) -> int:
+    if args.init and args.resume:
+        raise UserError(f"--init: {args.init}: not with --resume (a resumed run has its own weights)")
     if args.algorithm == "reinforce":
         from ttp_drake.learning import reinforce
 
@@ -239,7 +242,8 @@ def run(args) -> int:
                         "preferences of --data; --generate PREFERENCES makes that data)")
     cfg = load_config(args.config)
     check_outputs({"--out": args.out}, {"--data": args.data, "--config": args.config,
-                                        "--generate": args.generate}, directories=("--out",))
+                                        "--generate": args.generate, "--init": args.init},
+                  directories=("--out",))
     if args.generate:  # the generator writes DATA/preferences.yaml
         check_outputs({"--data": Path(args.data) / "preferences.yaml"}, {"--generate": args.generate})
     if int(os.environ.get("RANK", "0")) == 0:  # rank 0 writes; the lock is its
@@ -268,7 +272,8 @@ def _run(args, cfg: Config) -> int:
                 print(f"{d.written} {kind} sessions generated into {d.out_dir} ({d.skipped} already there)")
 
     res = Trainer(args.data, args.out, cfg, resume=args.resume, progress=not args.no_progress,
-                  config_given=args.config is not None, force=args.force, device=args.device).run()
+                  config_given=args.config is not None, force=args.force, device=args.device,
+                  init=args.init).run()
     if int(os.environ.get("RANK", "0")) == 0:
         bv = res["best_val"]
         print(f"trained {res['updates']} updates in {res['elapsed_s']:.0f} s ({res['stop_reason']}); "
