@@ -12,7 +12,7 @@ from ttp_drake.hardware.config import SafetySettings
 from ttp_drake.hardware.franka import hand_command
 from ttp_drake.hardware.limits import FR3
 from ttp_drake.hardware.realsense import depth_to_image, image_to_depth_u16
-from ttp_drake.hardware.sim_server import clock_rate, franky_sim_process
+from ttp_drake.hardware.sim_server import franky_sim_process
 from ttp_drake.resources import HARDWARE_SCENARIO as HARDWARE_YAML
 from ttp_drake.scenario import HardwareDriver, load_scenario
 from ttp_drake.task import layout
@@ -128,6 +128,31 @@ def test_hardware_station_moves_the_arm_and_hand_and_exports_the_sim_ports(frank
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(120)
+def test_the_arm_follows_the_closed_loops_pick_plan_within_0_01_rad(franka_sim):
+    """The closed loop's pick-and-place of a cup (approach, descent, pinch, lift, carry, place;
+    up to 1.5 rad/s, with the velocity steps of its dense straight-line paths) streamed through
+    the hardware station at the full dynamics factor: every joint within 0.01 rad of the plan
+    as the driver plays it (its preview, 30 ms, late), and so within 1.5 rad/s x 30 ms more of
+    the plan at the same instant. Before the velocity streaming: 0.05-0.24 rad."""
+    from ttp_drake.hardware.franka import STREAM_PREVIEW_S, move_to
+    from ttp_drake.hardware.station import make_envelope
+    from ttp_drake.hardware.tracking import pick_plan, track
+    from ttp_drake.scene import motions
+
+    arm, gripper = franka_sim
+    s = _hardware_scenario(relative_dynamics_factor=1.0, tracking_error_rad=0.1)
+    s = dataclasses.replace(s, cameras=[], driver=dataclasses.replace(s.driver, realsense_serials=[]))
+    plan = pick_plan(motions.arm_model(), np.array(motions.panda.HOME_Q))
+    move_to(arm, make_envelope(s), plan[0].q, 1.0)
+    r = track(s, arm, gripper, "pick and place a cup", plan)
+    print(r)
+    assert r.max_plan_speed_rad_s > 1.0  # a plan at the closed loop's speed
+    assert r.max_error_preview_rad <= 0.01, r
+    assert r.max_error_now_rad <= r.max_plan_speed_rad_s * STREAM_PREVIEW_S + 0.01, r
+
+
+@pytest.mark.slow
 def test_perception_reads_the_same_dishes_through_the_realsense_drivers(franka_sim):
     """Images the simulated cameras rendered, sent through librealsense software devices and
     the hardware station's drivers, give perception the same dishes."""
@@ -206,7 +231,7 @@ def test_the_closed_loop_drives_the_hardware_station(franka_sim):
     parts = MakeClosedLoopDiagram(scenario, ExpertPolicy(), prompt,
                                   station=MakeHardwareStation(scenario, arm, gripper, cams))
     simulator = Simulator(parts.diagram)
-    simulator.set_target_realtime_rate(clock_rate(arm))
+    simulator.set_target_realtime_rate(1.0)  # the arm driver keeps it at franky-sim's clock
     rep = run_episode(parts, simulator, max_steps=1, settle_s=0.5)
     assert [s.primitive for s in rep.steps] == ["pull out the top rack"] and rep.steps[0].ok, rep.steps
     assert rep.where == {} and rep.failure == "out of steps (1)"

@@ -155,13 +155,13 @@ def _moving_station(scenario):
     return sim, station, ctx, robot, arm_driver(station), q0
 
 
-def _ramp(station, ctx, q0, t):
-    station.GetInputPort("panda.position").FixValue(ctx, q0 + [min(0.2 * t, 0.4), 0, 0, 0, 0, 0, 0])
+def _ramp(station, ctx, q0, t, rate=0.2):
+    station.GetInputPort("panda.position").FixValue(ctx, q0 + [min(rate * t, 0.4), 0, 0, 0, 0, 0, 0])
 
 
-def _advance_ramp(sim, station, ctx, q0, until_s):
+def _advance_ramp(sim, station, ctx, q0, until_s, rate=0.2):
     while ctx.get_time() < until_s - 1e-9:
-        _ramp(station, ctx, q0, ctx.get_time())
+        _ramp(station, ctx, q0, ctx.get_time(), rate)
         sim.AdvanceTo(ctx.get_time() + 0.01)
 
 
@@ -215,9 +215,12 @@ def test_a_lost_connection_is_found_within_100_ms(franky_server, how):
     with pytest.raises(FrankaError, match="connection to the Franka is lost|the Franka failed"):
         _advance_ramp(sim, station, ctx, q0, 10.0)
     found_s = time.monotonic() - t0
-    print(f"server {how}: found in {1000 * found_s:.0f} ms")
-    # 60 ms measured (a 50 ms timeout and a 10 ms period); bounded loosely for a loaded machine
-    assert found_s < 0.5, found_s
+    print(f"server {how}: found {1000 * driver.detected_after_s:.0f} ms after the last robot state, "
+          f"raised {1000 * found_s:.0f} ms after the signal")
+    # what the driver measured: the robot's state had not advanced for this long when it was
+    # found (a 50 ms timeout checked every 10 ms period: 50-60 ms); the issue's bound
+    assert driver.detected_after_s < 0.1, driver.detected_after_s
+    assert found_s < 0.5, found_s  # the test's wall clock, on a loaded machine
 
 
 @pytest.mark.slow
@@ -269,19 +272,21 @@ def test_the_tracking_watchdog_stops_an_arm_left_behind(franky_server):
     from ttp_drake.hardware.stopping import FrankaError
 
     s = _arm_only_scenario()
-    s.driver.safety.tracking_error_rad = 0.01  # franky-sim lags a 0.2 rad/s ramp by more
+    s.driver.safety.tracking_error_rad = 0.01
     sim, station, ctx, robot, driver, q0 = _moving_station(s)
+    # a stream that starts at 0.5 rad/s from rest: at the dynamics factor of 0.3, franky takes
+    # 0.12 s to get joint 1 up to speed (4 rad/s^2), 0.03 rad behind
     with pytest.raises(FrankaError, match=r"joint 1 is 0\.0\d\d rad from its target \(tracking bound 0\.01"):
-        _advance_ramp(sim, station, ctx, q0, 2.0)
+        _advance_ramp(sim, station, ctx, q0, 2.0, rate=0.5)
     _, moved = _still(robot)
     assert moved < 3e-3, moved
 
 
 CHILD = """
-import sys, numpy as np
+import sys, time, numpy as np
 from pydrake.systems.analysis import Simulator
 from ttp_drake.hardware.franka import connect
-from ttp_drake.hardware.station import MakeHardwareStation
+from ttp_drake.hardware.station import MakeHardwareStation, arm_driver
 from ttp_drake.hardware.stopping import guarded
 from test_hardware_safety import _arm_only_scenario
 robot, gripper = connect("127.0.0.1", realtime=False)
@@ -300,6 +305,7 @@ try:
             if abs(t - 0.5) < 0.005:
                 print("moving", flush=True)
 except Exception as e:
+    print(f"stopped {time.monotonic()} {arm_driver(station).stop_s}", flush=True)
     print(f"ttp-drake: {e}", file=sys.stderr)
     sys.exit(e.exit_code)
 """
@@ -321,12 +327,17 @@ def test_a_signal_to_a_process_running_a_motion_stops_the_arm(franky_server, sig
     time.sleep(0.3)
     t0 = time.monotonic()
     child.send_signal(sig)
-    _, err = child.communicate(timeout=30)
+    out, err = child.communicate(timeout=30)
     exit_s = time.monotonic() - t0
     assert child.returncode == 128 + sig, err
     assert err.strip().splitlines() == [f"ttp-drake: stopped the arm: {signal.Signals(sig).name} received"]
-    assert exit_s < 2.0, exit_s
-    print(f"{signal.Signals(sig).name}: child stopped the arm and exited in {1000 * exit_s:.0f} ms")
+    # both processes read the same monotonic clock: from the signal to the arm stopped, less
+    # the stop motion itself, is how long the child took to notice (and unwind)
+    stopped_at, stop_s = (float(x) for x in out.split()[-2:])
+    detected_s = stopped_at - t0 - stop_s
+    print(f"{signal.Signals(sig).name}: the child noticed within {1000 * detected_s:.0f} ms, its stop "
+          f"motion took {1000 * stop_s:.0f} ms, it exited {1000 * exit_s:.0f} ms after the signal")
+    assert detected_s < 0.1 and stop_s < 1.0 and exit_s < 2.0, (detected_s, stop_s, exit_s)
     robot, _ = connect("127.0.0.1", realtime=False, with_gripper=False)
     _, moved = _still(robot)
     assert moved < 3e-3, moved

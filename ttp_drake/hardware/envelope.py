@@ -83,6 +83,16 @@ class SafetyEnvelope:
                     raise EnvelopeError(f"{name} at ({xyz}) m would enter keep-out box {box.name!r}")
         return q
 
+    def check_reach(self, q: np.ndarray) -> None:
+        """Where a velocity command takes the arm if nothing follows it: inside the model's
+        joint ranges (the margin is the targets'; this is the stops')."""
+        q_min, q_max = np.asarray(self.limits.q_min), np.asarray(self.limits.q_max)
+        out = np.flatnonzero((q < q_min) | (q > q_max))
+        if out.size:
+            i = int(out[0])
+            raise EnvelopeError(f"joint {i + 1} would reach {q[i]:.4f} rad, outside [{q_min[i]:.4f}, "
+                                f"{q_max[i]:.4f}] ({self.limits.name} range), if the stream stopped now")
+
     def check_rates(self, q: np.ndarray, t_s: float | None = None) -> None:
         """The velocity the stream asks for with `q` as its next target at time `t_s` (the
         diagram's; None: one period after the last), over the last `RATE_WINDOW` targets (a

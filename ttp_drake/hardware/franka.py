@@ -1,24 +1,34 @@
 """Franka arm and hand drivers over franky (libfranka's network protocol).
 
-The arm driver streams the controller's joint targets as franky joint waypoints that carry
-the target's velocity too (a finite difference of the stream), each taking over the running
-motion seamlessly, so the arm follows the plan instead of stopping at every target. Before
-a target is sent, the safety envelope (`hardware.envelope`) checks it; a target outside is
-never sent. From its first target on, the arm is kept in control (holding its last target),
-so its state is the control loop's, read without a network round trip.
+The arm driver streams the controller's joint targets as joint velocities: each period it
+sends a franky `JointVelocityMotion` (taking over the running one without a stop) whose
+velocity is the stream's own (the difference of its last two targets) plus a correction of
+the measured position towards the target, `STREAM_GAIN_PER_S` per second of it. Feedback on
+the measured position makes the arm follow the plan whatever the joint controller's own lag;
+the feed-forward makes it follow without falling behind. The position it is held to is the
+target of `STREAM_PREVIEW_S` ago, so the velocity leads it: a plan's velocity steps (the
+closed loop's dense straight-line paths are piecewise linear in joint space) are ramped into
+from before, not only after, they come (benchmarks/hardware_tracking.py measures the closed
+loop's own plans). A velocity motion ends by itself (decelerating within the dynamics limits)
+`STREAM_HOLD_S` after the last one was sent, so a stream that stops arriving stops the arm.
+Before a target joins the stream, the safety envelope (`hardware.envelope`) checks it; a
+target outside is never sent.
 
-The driver keeps the diagram at real time itself (it sleeps while the diagram is ahead of
-the wall clock; after a stall it goes on from the time it is, never playing targets fast to
-catch up), so a hardware diagram never runs faster than real time, whatever the simulator's
-own pacing.
+The driver keeps the diagram at the robot's time itself (it waits while the diagram is ahead
+of the robot's clock, the wall clock before the stream starts; after a stall it goes on from
+the time it is, never playing targets fast to catch up), so a hardware diagram never runs
+faster than the robot, whatever the simulator's own pacing: on a real arm, real time; on
+franky-sim starved of CPU, its slower clock.
 
 Faults are found at every period (10 ms): an exception of the motion thread
 (`poll_motion`), errors the robot reports, a robot state that stopped advancing (a frozen or
 killed connection, `safety.fault_timeout_s`), a measured velocity or tracking error outside
 the envelope. Each one stops the arm with franky's stop motion and raises a one-line
-`FrankaError`. A watchdog thread stops the arm when the diagram has not ticked the driver for
-`safety.watchdog_s` (an exception elsewhere, Ctrl-C in a notebook); the next tick resumes.
-`recover()` (`recover_from_errors`) is only called when asked.
+`FrankaError`; the time from the fault's detection to the arm at rest is kept
+(`stop_s`), and for a lost connection how long the state had not advanced when it was found
+(`detected_after_s`). A watchdog thread stops the arm when the diagram has not ticked the
+driver for `safety.watchdog_s` (an exception elsewhere, Ctrl-C in a notebook); the next tick
+resumes. `recover()` (`recover_from_errors`) is only called when asked.
 
 The hand driver reads the gripper's width on a thread of its own, so a slow or dead hand
 never blocks the diagram; it opens with `move` and closes with `grasp` at a force limit
@@ -47,28 +57,45 @@ from ttp_drake.hardware.stopping import FrankaError, one_line
 
 HAND_MAX_WIDTH_M = 0.08
 STOP_TIMEOUT_S = 3.0  # the longest a stop motion is waited for
-# A new streamed motion at most this often, on the robot's clock, aimed this far ahead along
-# the stream's velocity: each motion takes over the running one by planning anew, and a
-# takeover every cycle or two keeps the arm from getting up to speed. Against franky-sim, a
-# 1 rad smoothstep in 1 s: franky's commanded position at most 0.38 rad behind streaming every
-# 10 ms, 0.11 every 50 ms, 0.064 every 50 ms aimed 80 ms ahead (benchmarks/hardware_tracking.py
-# measures the closed loop's plans).
-STREAM_INTERVAL_S = 0.05
-LOOKAHEAD_S = 0.08
-MAX_BEHIND_S = 0.05  # the diagram this far behind the wall clock: pace from now on
+# The stream (see the module's docstring). Against franky-sim, the closed loop's plans at up to
+# 1.5 rad/s: the measured joints within 0.074 rad of the plan with no preview, 0.019 with
+# 15 ms, 0.010 with 30 ms (benchmarks/hardware_tracking.py). A gain of 20/s is a fifth of the
+# stream's rate (100 Hz).
+STREAM_GAIN_PER_S = 20.0
+STREAM_PREVIEW_S = 0.03
+STREAM_HOLD_S = 0.05  # a moving velocity command is kept this long (robot's clock) without a new one
+STREAM_REST_RAD_S = 0.005  # slower than this the arm holds its velocity until the next target
+REST_HOLD_S = 1.0  # (the watchdog stops it long before)
+MAX_BEHIND_S = 0.05  # the diagram this far behind the robot's clock: pace from now on
 
 
-def needs_new_target(sent: np.ndarray | None, target: np.ndarray, tolerance: float) -> bool:
-    return sent is None or float(np.max(np.abs(np.asarray(target) - sent))) > tolerance
-
-
-def stream_velocity(targets: list[np.ndarray], period_s: float, v_max: np.ndarray) -> np.ndarray:
-    """The velocity a streamed target carries: the stream's backward difference over the last
-    two periods (one period's step jumps where a new plan starts), within `v_max`."""
-    if len(targets) < 2:
+def stream_velocity(stream: list[tuple[float, np.ndarray]], v_max: np.ndarray) -> np.ndarray:
+    """The stream's velocity: the backward difference of its last two (time, target)s, within
+    `v_max` (zero until there are two)."""
+    if len(stream) < 2:
         return np.zeros(7)
-    k = min(len(targets) - 1, 2)
-    return np.clip((targets[-1] - targets[-1 - k]) / (k * period_s), -v_max, v_max)
+    (t_a, q_a), (t_b, q_b) = stream[-2], stream[-1]
+    return np.clip((q_b - q_a) / max(t_b - t_a, 1e-6), -v_max, v_max)
+
+
+def preview_target(stream: list[tuple[float, np.ndarray]], t_s: float) -> np.ndarray:
+    """The stream's target at time t_s (between two of its targets, linearly; its first one
+    before it began)."""
+    if t_s <= stream[0][0]:
+        return stream[0][1]
+    for (t_a, q_a), (t_b, q_b) in zip(stream, stream[1:]):
+        if t_s <= t_b:
+            return q_a + (t_s - t_a) / max(t_b - t_a, 1e-9) * (q_b - q_a)
+    return stream[-1][1]
+
+
+def velocity_command(stream: list[tuple[float, np.ndarray]], q_measured: np.ndarray, t_s: float,
+                     v_max: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(the velocity to send, the target it holds the arm to): the stream's velocity now plus
+    a correction of the measured position towards the target of STREAM_PREVIEW_S ago."""
+    q_ref = preview_target(stream, t_s - STREAM_PREVIEW_S)
+    v = stream_velocity(stream, v_max) + STREAM_GAIN_PER_S * (q_ref - q_measured)
+    return np.clip(v, -v_max, v_max), q_ref
 
 
 @dataclass
@@ -124,22 +151,39 @@ def configure(robot, limits: RobotLimits, safety: SafetySettings, relative_dynam
         raise FrankaError(f"cannot configure the Franka: {one_line(e)}") from e
 
 
+def halt(robot, factor: float = 1.0) -> None:
+    """Stop whatever motion franky runs (a joint position or a joint velocity one: its stop
+    motion is of the same kind) and wait for it to end; errors are left to the caller's next
+    command."""
+    import franky
+
+    for stop in (franky.JointVelocityStopMotion, franky.JointStopMotion):
+        try:
+            if not robot.is_in_control:
+                return
+            robot.move(stop(factor), asynchronous=True)
+            robot.join_motion(STOP_TIMEOUT_S)
+            return
+        except franky.InvalidMotionTypeException:
+            continue
+        except Exception:
+            return
+
+
 def move_to(robot, envelope: SafetyEnvelope, q, factor: float) -> None:
     """One point-to-point joint motion (franky plans it within the limits), the target
     checked by the envelope first; blocks until the arm is there. Stopped on Ctrl-C."""
     import franky
 
     q = envelope.check_position(q)
+    stopping.release(robot)  # a station streaming to it stops first
     try:
+        halt(robot)  # (a stream of a station no longer there: franky keeps one kind of motion at a time)
         robot.move(franky.JointMotion(q.tolist(), relative_dynamics_factor=factor), asynchronous=True)
         while not robot.join_motion(0.05):
             pass
     except BaseException as e:
-        try:
-            robot.move(franky.JointStopMotion(), asynchronous=True)
-            robot.join_motion(STOP_TIMEOUT_S)
-        except Exception:
-            pass
+        halt(robot)
         raise FrankaError(f"the move to {np.round(q, 3).tolist()} failed: {one_line(e)}") from e
 
 
@@ -161,17 +205,15 @@ class FrankaArmDriver(LeafSystem):
     """
 
     def __init__(self, robot, envelope: SafetyEnvelope, period_s: float = 0.01,
-                 factors: MotionFactors | None = None, q0=None, tolerance_rad: float = 1e-4):
+                 factors: MotionFactors | None = None, q0=None):
         LeafSystem.__init__(self)
         self.set_name("franka_arm_driver")
         self._robot, self._envelope, self._period = robot, envelope, period_s
         self._factors = factors or MotionFactors()
         self._safety = envelope.settings
-        self._tolerance = tolerance_rad
         self._lock = threading.RLock()
-        self._sent: np.ndarray | None = None
-        self._sent_at: float | None = None  # the robot's clock when it was sent
-        self._stream: list[np.ndarray] = []
+        self._sent: np.ndarray | None = None  # the last target streamed (None: no stream yet)
+        self._stream: list[tuple[float, np.ndarray]] = []  # (diagram time, target), the last ones
         self._target_now: np.ndarray | None = None
         self._cause: str | None = None  # why the arm was stopped (it stays stopped)
         self._connection_lost = False
@@ -179,10 +221,12 @@ class FrankaArmDriver(LeafSystem):
         self._closed = False
         self._watchdog_thread: threading.Thread | None = None
         self._last_tick = time.monotonic()
-        self._anchor: tuple[float, float] | None = None  # (wall clock, diagram time) in step
+        self._anchor: tuple[float, float, bool] | None = None  # (clock, diagram time, robot's clock)
         self._robot_time: float | None = None
         self._robot_time_seen = time.monotonic()
         self.stop_s: float | None = None  # how long the last stop motion took (reported)
+        # a lost connection: how long the robot's state had not advanced when it was found
+        self.detected_after_s: float | None = None
         self._target = self.DeclareVectorInputPort("panda.position", 7)
         if robot is not None:
             q0 = np.asarray(robot.current_joint_state.position, dtype=float)
@@ -234,21 +278,40 @@ class FrankaArmDriver(LeafSystem):
                 self.stop(str(e))
                 raise
             except Exception as e:  # franky's network, control and command exceptions
+                if self.detected_after_s is None:
+                    self.detected_after_s = time.monotonic() - self._robot_time_seen
                 self.stop(one_line(e))
                 raise FrankaError(f"the Franka failed: {one_line(e)}") from e
         discrete_state.get_mutable_vector(self._state).SetFromVector(np.concatenate([q, v]))
 
     def _pace(self, t_s: float) -> None:
-        """Keep the diagram at real time, whatever the simulator's pacing: sleep while the
-        diagram's time is ahead of the wall clock; after a stall (perception, planning, a
+        """Keep the diagram at the robot's time, whatever the simulator's pacing: wait while
+        the diagram's time is ahead of the robot's clock (the wall clock until the stream
+        runs, when the state is read on request); after a stall (perception, planning, a
         debugger) start again from now instead of catching up by playing the plan fast."""
-        now = time.monotonic()
-        if self._anchor is None or now - (self._anchor[0] + t_s - self._anchor[1]) > MAX_BEHIND_S:
-            self._anchor = (now, t_s)
+        streaming = self._sent is not None and not self._paused
+
+        def clock() -> float:
+            return self._robot.state.time.to_sec() if streaming else time.monotonic()
+
+        now = clock()
+        if (self._anchor is None or self._anchor[2] != streaming
+                or now - (self._anchor[0] + t_s - self._anchor[1]) > MAX_BEHIND_S):
+            self._anchor = (now, t_s, streaming)
             return
-        ahead = self._anchor[0] + (t_s - self._anchor[1]) - now
-        if ahead > 0:
-            time.sleep(ahead)
+        # A clock that stopped (a frozen robot) is _measure's to report: wait no longer.
+        give_up = time.monotonic() + self._safety.fault_timeout_s
+        while (ahead := self._anchor[0] + (t_s - self._anchor[1]) - now) > 0 and time.monotonic() < give_up:
+            time.sleep(ahead if not streaming else min(ahead, 0.001))
+            now = clock()
+
+    def diagram_time(self, robot_time_s: float, default_s: float | None = None) -> float | None:
+        """The diagram's time that the robot's clock reading stands for while the stream runs
+        (the stream is played on the robot's clock: a tick late by less than the preview
+        still finds its target in the stream); `default_s` before."""
+        if self._anchor is None or not self._anchor[2]:
+            return default_s
+        return self._anchor[1] + robot_time_s - self._anchor[0]
 
     def _measure(self) -> tuple[np.ndarray, np.ndarray]:
         """The robot's state; FrankaError on a motion error, a robot error or a stale state."""
@@ -261,6 +324,7 @@ class FrankaArmDriver(LeafSystem):
             self._robot_time, self._robot_time_seen = t, now
         elif self._sent is not None and now - self._robot_time_seen > self._safety.fault_timeout_s:
             self._connection_lost = True
+            self.detected_after_s = now - self._robot_time_seen
             raise FrankaError(f"no robot state for {1000 * (now - self._robot_time_seen):.0f} ms: "
                               "the connection to the Franka is lost")
         if self._robot.has_errors:
@@ -282,21 +346,15 @@ class FrankaArmDriver(LeafSystem):
             self._envelope.reset()
             self._stream = []
         q = self._envelope.accept(target, t_s)
-        self._target_now = q
-        self._stream = self._stream[-2:] + [q]
-        due = self._sent_at is None or self._robot_time - self._sent_at >= STREAM_INTERVAL_S
-        dq = stream_velocity(self._stream, self._period, self._envelope.v_stream)
-        # aimed where the plan will be when the next one takes over; compared with what was
-        # sent, so a stream that came to rest ends with its own last target, not an aim past it
-        q_aim = q + dq * LOOKAHEAD_S
-        resend = due and needs_new_target(self._sent, q_aim, self._tolerance)
-        if self._sent is None or self._paused or resend:
-            q_aim = self._envelope.check_position(q_aim)  # checked as sent
-            waypoint = franky.JointWaypoint(franky.JointState(q_aim, dq))
-            self._robot.move(franky.JointWaypointMotion([waypoint], self._factors.stream,
-                                                        return_when_finished=False),
-                             asynchronous=True)
-            self._sent, self._paused, self._sent_at = q_aim, False, self._robot_time
+        self._stream = [x for x in self._stream if x[0] >= t_s - 2 * STREAM_PREVIEW_S] + [(t_s, q)]
+        t_play = self.diagram_time(self._robot_time, t_s)
+        v, self._target_now = velocity_command(self._stream, q_measured, t_play, self._envelope.v_stream)
+        hold_s = REST_HOLD_S if float(np.max(np.abs(v))) < STREAM_REST_RAD_S else STREAM_HOLD_S
+        # where the arm would be if no other command came: never past a joint's stop
+        self._envelope.check_reach(q_measured + v * hold_s)
+        self._robot.move(franky.JointVelocityMotion(v, franky.Duration(int(round(1000 * hold_s))),
+                                                    self._factors.stream), asynchronous=True)
+        self._sent, self._paused = q, False
 
     # --- stopping ---
 
@@ -314,7 +372,7 @@ class FrankaArmDriver(LeafSystem):
             t0 = time.monotonic()
             try:
                 if not self._robot.has_errors:  # with errors, the robot's reflex stopped it
-                    self._robot.move(franky.JointStopMotion(self._factors.stop), asynchronous=True)
+                    self._robot.move(franky.JointVelocityStopMotion(self._factors.stop), asynchronous=True)
                     self._robot.join_motion(STOP_TIMEOUT_S)
             except Exception:  # stopping anyway; the cause is what the user needs
                 pass
@@ -346,7 +404,7 @@ class FrankaArmDriver(LeafSystem):
         with self._lock:
             if self._cause is None and self._sent is not None and not self._paused:
                 try:
-                    self._robot.move(franky.JointStopMotion(self._factors.stop), asynchronous=True)
+                    self._robot.move(franky.JointVelocityStopMotion(self._factors.stop), asynchronous=True)
                 except Exception as e:
                     self.stop(f"stop motion failed: {one_line(e)}")
                 self._paused = True

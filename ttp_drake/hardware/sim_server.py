@@ -67,21 +67,5 @@ def franky_sim_process(wait_busy_s: float = 60.0):
         proc.wait(10)
 
 
-def clock_rate(robot, wall_s: float = 0.5) -> float:
-    """How fast franky-sim's clock runs against the wall clock, at most 1 (on a loaded
-    machine it falls behind: 0.3-0.9 seen on 2 shared cores). A diagram streaming to it at
-    that rate meets it as a diagram in real time meets a robot that keeps its 1 kHz."""
-    import franky
-
-    q = robot.current_joint_state.position
-    robot.move(franky.JointMotion(q.tolist(), return_when_finished=False), asynchronous=True)
-    t0, w0 = robot.state.time.to_sec(), time.monotonic()
-    time.sleep(wall_s)
-    rate = (robot.state.time.to_sec() - t0) / (time.monotonic() - w0)
-    robot.move(franky.JointStopMotion(), asynchronous=True)
-    robot.join_motion(2.0)
-    return min(1.0, rate)
-
-
 if __name__ == "__main__":
     serve()
