@@ -392,7 +392,8 @@ def _try_plan(model, g, cat, pose, target):
     (as `actions.plan_action` tries them); None if neither works."""
     for side in (1.0, -1.0) if cat in layout.STAND_ON_EDGE else (1.0,):
         try:
-            return g, P.pick_and_place(model, panda.HOME_Q, 0.0, g, cat, pose, target, side=side)
+            return g, P.pick_and_place(model, panda.HOME_Q, 0.0, g, cat, pose, target,
+                                      P.PlaceVariant(side))
         except P.CannotExecute as e:
             _WHY.append(str(e))
     return None

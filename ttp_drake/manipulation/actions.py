@@ -61,7 +61,7 @@ def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q
                               f"{np.round(od.pose_W[:3], 3).tolist()}")
     why: list[str] = []
     for g in cands:
-        for side, roll in P.place_variants(od.category):
+        for variant in P.place_variants(od.category):
             try:
                 if action.kind == "sink":
                     return (f"{od.category} to the sink",
@@ -70,7 +70,7 @@ def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q
                 target = rack_target_W(action.rack, cand, {"top": top, "bottom": bottom}[action.rack])
                 return (f"{od.category} to the {action.rack} rack",
                         P.pick_and_place(model, q_now, t0_s, g, od.category, od.pose_W, target,
-                                         side=side, roll_rad=roll))
+                                         variant))
             except P.CannotExecute as e:
                 if str(e) not in why:
                     why.append(str(e))

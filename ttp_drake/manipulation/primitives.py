@@ -12,12 +12,14 @@ saying why, so the caller reports it instead of pretending.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
 from ttp_drake.manipulation.clearance import holding_clear
 from ttp_drake.manipulation.grasps import Grasp, yaw_of
+from ttp_drake.manipulation.joint_planner import rrt_connect
 from ttp_drake.scene import motions, panda
 from ttp_drake.scene.dishwasher import DOOR_HANDLE_GAP_M, HANDLE_BAR_M, RACK_HANDLE_GAP_M, RACK_WIRE_M
 from ttp_drake.task import layout
@@ -62,14 +64,20 @@ def _free_move(model, plan: list[motions.Waypoint], q_goal, width_m: float, spee
                min_s: float = 0.6, what: str = "free move") -> None:
     """Append a rest-to-rest joint move from the plan's last posture to `q_goal`: straight in
     joint space when that keeps the arm clear of the kitchen (`model.edge_clear`), else through
-    the home posture (in front of the arm, above everything)."""
+    the home posture (in front of the arm, above everything), else along the postures a
+    seeded RRT-Connect finds."""
     q_a, q_goal = np.asarray(plan[-1].q, float), np.asarray(q_goal, float)
     vias = [q_goal]
     if model.edge_clear is not None and not model.edge_clear(q_a, q_goal):
         home = np.asarray(panda.HOME_Q)
-        if not (model.edge_clear(q_a, home) and model.edge_clear(home, q_goal)):
-            raise CannotExecute(f"{what}: no collision-free joint move (straight or through home)")
-        vias = [home, q_goal]
+        if model.edge_clear(q_a, home) and model.edge_clear(home, q_goal):
+            vias = [home, q_goal]
+        else:
+            path = rrt_connect(q_a, q_goal, model.clear, model.edge_clear)
+            if path is None:
+                raise CannotExecute(f"{what}: no collision-free joint move (straight, through home "
+                                    "or sampled)")
+            vias = path[1:]
     t = plan[-1].t_s
     for q in vias:
         t += _move_s(plan[-1].q, q, speed_rad_s, min_s)
@@ -82,15 +90,43 @@ def _X_WO(pose_W) -> RigidTransform:
     return RigidTransform(RotationMatrix.MakeZRotation(yaw_of(pose_W)), np.asarray(pose_W[:3], float))
 
 
-def place_variants(category_name: str) -> list[tuple[float, float]]:
-    """(side, roll) of each way `place_X_WO` may stand a dish in a rack, the plain one first.
-    On edge, the hand ends on the dish's -y side (pointing +y) or its +y side; a round plate
-    may also be turned in its own plane (the pinch then not at its top but 45 degrees round
-    the rim): beside the arm's base only some of these are within its reach."""
+# A plate in the tines may be let go this high above its slot, already between the tines:
+# the hand, across the plate's top rim, then clears the tines in front of the slot (towards
+# the arm), which it would hit lower down.
+IN_TINES_DROP_M = 0.05
+
+
+@dataclass(frozen=True)
+class PlaceVariant:
+    """One way `place_X_WO` may stand a dish in a rack: `side`, `roll_rad` (see there) and the
+    height above its resting pose where the hand lets it go."""
+
+    side: float = 1.0
+    roll_rad: float = 0.0
+    drop_m: float = PLACE_DROP_M
+
+
+def place_variants(category_name: str) -> list[PlaceVariant]:
+    """Each way to place a dish, the plain one first. On edge, the hand ends on the dish's -y
+    side (pointing +y) or its +y side; a round plate may also be turned in its own plane (the
+    pinch then not at its top but 45 degrees round the rim) and let go inside the tines:
+    beside the arm's base only some of these are within its reach."""
     if category_name not in layout.STAND_ON_EDGE:
-        return [(1.0, 0.0)]
-    rolls = (0.0, math.pi / 4, -math.pi / 4) if category_name in layout.IN_TINES else (0.0,)
-    return [(side, roll) for roll in rolls for side in (1.0, -1.0)]
+        return [PlaceVariant()]
+    if category_name not in layout.IN_TINES:
+        return [PlaceVariant(side) for side in (1.0, -1.0)]
+    return [PlaceVariant(side, roll, drop) for drop in (PLACE_DROP_M, IN_TINES_DROP_M)
+            for roll in (0.0, math.pi / 4, -math.pi / 4) for side in (1.0, -1.0)]
+
+
+def place_pose(category_name: str, pose_W, X_WG: RigidTransform, target_W, variant: PlaceVariant
+               ) -> tuple[RigidTransform, RigidTransform]:
+    """(X_WG at the release, X_OG) for the dish perceived at `pose_W`, pinched at X_WG and
+    placed at the candidate pose `target_W` as `variant` says."""
+    X_OG = _X_WO(pose_W).inverse() @ X_WG
+    X_WO_t = place_X_WO(category_name, pose_W, X_WG, target_W, variant.side, variant.roll_rad)
+    X_place = RigidTransform(X_WO_t.rotation(), X_WO_t.translation() + [0, 0, variant.drop_m]) @ X_OG
+    return X_place, X_OG
 
 
 def place_X_WO(category_name: str, pose_W, X_WG: RigidTransform, target_W, side: float = 1.0,
@@ -124,55 +160,89 @@ def place_X_WO(category_name: str, pose_W, X_WG: RigidTransform, target_W, side:
 
 
 FAR_RAD = 1.0
+MAX_BRANCHES = 6  # IK solutions tried at the free start of a chain of straight segments
+
+
+def _branches(model, X: RigidTransform, q_first):
+    """IK postures of the hand at X: `q_first`, then others the arm has there (each from
+    another start of the solver), so a chain of straight segments that leaves its IK branch
+    from one may be followed from another."""
+    yield np.asarray(q_first, float)
+    found = [np.asarray(q_first, float)]
+    faced = motions.facing(motions.RESTARTS, X.translation())
+    for seed in (*faced, *motions.swivelled(faced)):
+        if len(found) >= MAX_BRANCHES:
+            return
+        try:
+            q = motions.solve_ik(model, X, seed)
+        except motions.IkFailed:
+            continue
+        if all(float(np.max(np.abs(q - f))) > 0.1 for f in found):
+            found.append(q)
+            yield q
+
+
+def _first_branch(model, X: RigidTransform, q_first, build):
+    """`build(q)` from the first posture at X (`_branches`) for which it works."""
+    errors: list[CannotExecute] = []
+    for q in _branches(model, X, q_first):
+        try:
+            return build(q)
+        except CannotExecute as e:
+            errors.append(e)
+    raise errors[0]
 
 
 def _pick(model, q_start, t0_s: float, grasp: Grasp, X_lift: RigidTransform) -> list[motions.Waypoint]:
     """To the pre-grasp (through the home posture when the arm is far from it: a straight joint
     move from a folded pose, after a rack or the door, can sweep the hand through the
     dishes), straight down, pinch, straight up to X_lift."""
-    plan = [W(t0_s, np.asarray(q_start, float), OPEN_M)]
-    if float(np.max(np.abs(grasp.q_pre - np.asarray(q_start)))) > FAR_RAD:
-        _free_move(model, plan, panda.HOME_Q, OPEN_M, what="to the home posture")
-    _free_move(model, plan, grasp.q_pre, OPEN_M, what="to the pre-grasp")
-    t = plan[-1].t_s
-    plan += _line(model, grasp.X_WPre, grasp.X_WG, grasp.q_pre, t, t + 1.0, OPEN_M, "grasp descent")
-    t += 1.0
-    plan += [W(t + 0.6, plan[-1].q, 0.0), W(t + 1.0, plan[-1].q, 0.0)]  # pinch, settle
-    t += 1.0
-    return plan + _line(model, grasp.X_WG, X_lift, plan[-1].q, t, t + 1.2, 0.0, "lift")
+
+    def build(q_pre):
+        plan = [W(t0_s, np.asarray(q_start, float), OPEN_M)]
+        if float(np.max(np.abs(q_pre - np.asarray(q_start)))) > FAR_RAD:
+            _free_move(model, plan, panda.HOME_Q, OPEN_M, what="to the home posture")
+        _free_move(model, plan, q_pre, OPEN_M, what="to the pre-grasp")
+        t = plan[-1].t_s
+        plan += _line(model, grasp.X_WPre, grasp.X_WG, q_pre, t, t + 1.0, OPEN_M, "grasp descent")
+        t += 1.0
+        plan += [W(t + 0.6, plan[-1].q, 0.0), W(t + 1.0, plan[-1].q, 0.0)]  # pinch, settle
+        t += 1.0
+        return plan + _line(model, grasp.X_WG, X_lift, plan[-1].q, t, t + 1.2, 0.0, "lift")
+
+    return _first_branch(model, grasp.X_WPre, grasp.q_pre, build)
 
 
 def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str, pose_W,
-                   target_W, release_above_m: float = PLACE_DROP_M, side: float = 1.0,
-                   roll_rad: float = 0.0) -> list[motions.Waypoint]:
+                   target_W, variant: PlaceVariant = PlaceVariant()) -> list[motions.Waypoint]:
     """Approach over the grasp, descend, pinch, lift straight up, carry (turning the dish as
-    `place_X_WO` says) over the target, descend to `release_above_m` above it, open, back off
+    `place_X_WO` and `variant` say) over the target, descend to the release, open, back off
     along the hand's axis."""
-    X_OG = _X_WO(pose_W).inverse() @ grasp.X_WG
-    X_WO_t = place_X_WO(category_name, pose_W, grasp.X_WG, target_W, side, roll_rad)
-    X_place = RigidTransform(X_WO_t.rotation(), X_WO_t.translation() + [0, 0, release_above_m]) @ X_OG
+    X_place, X_OG = place_pose(category_name, pose_W, grasp.X_WG, target_W, variant)
     above_m = PLACE_ABOVE_M
     lift_z = max(grasp.X_WG.translation()[2], X_place.translation()[2]) + above_m
     X_lift = RigidTransform(grasp.X_WG.rotation(), [*grasp.X_WG.translation()[:2], lift_z])
     approach = place_approach(X_place, X_OG.inverse(), category_name, above_m)
-    X_above = approach[0]
-    plan = _pick(model, q_start, t0_s, grasp, X_lift)
-    t = plan[-1].t_s
-    q_above = _ik(model, X_above, plan[-1].q, "over the target")
-    _free_move(model, plan, q_above, 0.0, 0.8, 1.5, "carrying over the target")
-    t = plan[-1].t_s
-    for X_a, X_b in zip(approach, approach[1:]):
-        plan += _line(model, X_a, X_b, plan[-1].q, t, t + 1.2, 0.0, "placing")
-        t += 1.2
-    plan += [W(t + 0.5, plan[-1].q, OPEN_M), W(t + 0.7, plan[-1].q, OPEN_M)]  # let go
-    t += 0.7
-    back = -X_place.rotation().matrix()[:, 2]  # out along the hand's axis
-    X_off = RigidTransform(X_place.rotation(), X_place.translation() + 0.10 * back)
-    plan += _line(model, X_place, X_off, plan[-1].q, t, t + 0.8, OPEN_M, "backing off")
-    t += 0.8
-    X_up = RigidTransform(X_place.rotation(), X_off.translation() + [0, 0, 0.10])
-    plan += _line(model, X_off, X_up, plan[-1].q, t, t + 0.6, OPEN_M, "up")
-    return plan
+    picked = _pick(model, q_start, t0_s, grasp, X_lift)
+
+    def build(q_above):
+        plan = list(picked)
+        _free_move(model, plan, q_above, 0.0, 0.8, 1.5, "carrying over the target")
+        t = plan[-1].t_s
+        for X_a, X_b in zip(approach, approach[1:]):
+            plan += _line(model, X_a, X_b, plan[-1].q, t, t + 1.2, 0.0, "placing")
+            t += 1.2
+        plan += [W(t + 0.5, plan[-1].q, OPEN_M), W(t + 0.7, plan[-1].q, OPEN_M)]  # let go
+        t += 0.7
+        back = -X_place.rotation().matrix()[:, 2]  # out along the hand's axis
+        X_off = RigidTransform(X_place.rotation(), X_place.translation() + 0.10 * back)
+        plan += _line(model, X_place, X_off, plan[-1].q, t, t + 0.8, OPEN_M, "backing off")
+        t += 0.8
+        X_up = RigidTransform(X_place.rotation(), X_off.translation() + [0, 0, 0.10])
+        return plan + _line(model, X_off, X_up, plan[-1].q, t, t + 0.6, OPEN_M, "up")
+
+    q_above = _ik(model, approach[0], picked[-1].q, "over the target")
+    return _first_branch(model, approach[0], q_above, build)
 
 
 SLIDE_IN_M = (0.0, 0.06, 0.10)  # straight down, or down in front of the target and in along +x

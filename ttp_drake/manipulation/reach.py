@@ -225,12 +225,9 @@ def place_paths(category_name: str, cand: layout.Candidate) -> list[list[RigidTr
     target[0] += layout.rack(cand.rack).travel_m - P.RACK_PULL_M
     out = []
     for X_WG in G.pinch_poses(category_name, pose):
-        for side, roll in P.place_variants(category_name):  # as `actions.plan_action` tries them
+        for v in P.place_variants(category_name):  # as `actions.plan_action` tries them
             try:
-                X_OG = P._X_WO(pose).inverse() @ X_WG
-                X_WO_t = P.place_X_WO(category_name, pose, X_WG, target, side, roll)
-                X_place = RigidTransform(X_WO_t.rotation(),
-                                         X_WO_t.translation() + [0, 0, P.PLACE_DROP_M]) @ X_OG
+                X_place, X_OG = P.place_pose(category_name, pose, X_WG, target, v)
                 out.append(P.place_approach(X_place, X_OG.inverse(), category_name,
                                             P.PLACE_ABOVE_M))
             except P.CannotExecute:
