@@ -68,7 +68,8 @@ default:
     motion_factors: {stream: 1.0, stop: 1.0, home: 0.5}
     # Every target is checked against this before it is sent (ttp_drake/hardware/envelope.py).
     safety:
-      position_margin_rad: 0.05    # off each end of every joint's range
+      # position_margin_rad, off each end of every joint's range, defaults to the margin the
+      # planner keeps (scene/panda.py JOINT_MARGIN_RAD, 0.05): more refuses the plans' postures
       dynamics_margin: 0.1         # of each velocity/acceleration/jerk limit, never used
       tracking_error_rad: 0.15     # measured vs target: the arm is stopped
       fault_timeout_s: 0.05        # no new robot state this long: connection lost

@@ -210,12 +210,10 @@ def test_the_closed_loop_drives_the_hardware_station(franka_sim):
     from ttp_drake.task.session import record_expert
 
     sim_scenario, sim_station, sim_ctx = sim_station_at_rest()
-    # The plans move joints at up to 1.5 rad/s; the rack-pull plan takes joint 5 to 2.888 rad,
-    # 0.010 rad from its stop (the planner's inverse kinematics uses the whole joint ranges),
-    # which the default 0.05 rad margin refuses. franky-sim on the loaded test machine fell
-    # 0.5 rad behind these plans in one run of two: no tracking bound here.
-    scenario = _hardware_scenario(relative_dynamics_factor=1.0, position_margin_rad=0.0,
-                                  tracking_error_rad=10.0)
+    # The plans move joints at up to 1.5 rad/s, and keep the default envelope's position margin
+    # (the planner's inverse kinematics keeps it; the rack pull took joint 5 to 0.010 rad of its
+    # stop before). The tracking bound is another test's.
+    scenario = _hardware_scenario(relative_dynamics_factor=1.0, tracking_error_rad=0.5)
     scenario.dishwasher.door_rad = layout.DISHWASHER.door_open_rad
     cams = _software_cameras(scenario)
     for cam, cfg in zip(cams, sim_scenario.cameras):

@@ -99,4 +99,8 @@ def test_a_silent_lcm_bus_is_a_lost_connection(franky_server):
     t0 = time.monotonic()  # the driver goes silent
     with pytest.raises(FrankaError, match="no new PANDA_STATUS for .* ms: the connection to the driver is "):
         hw_sim.AdvanceTo(5.0)
-    assert time.monotonic() - t0 < 0.5  # a 50 ms timeout; bounded loosely for a loaded machine
+    # what the gate measured: the status had not advanced for this long when it was found (a
+    # 50 ms timeout checked every 10 ms period); the bound
+    gate = station.GetSubsystemByName("lcm_arm_gate")
+    assert gate.detected_after_s < 0.1, gate.detected_after_s
+    assert time.monotonic() - t0 < 0.5  # the test's wall clock, on a loaded machine

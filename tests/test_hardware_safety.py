@@ -120,7 +120,8 @@ def test_the_hardware_scenario_names_its_robot_and_envelope():
     s = load_scenario(HARDWARE_YAML)
     assert s.driver.robot == "panda" and s.driver.interface == "franky"
     assert [b.name for b in s.driver.safety.keep_out] == ["counter", "dishwasher_base"]
-    assert s.driver.safety.position_margin_rad == pytest.approx(0.05)
+    # the margin the planner keeps (scene/panda.py): the envelope never refuses a plan's posture
+    assert s.driver.safety.position_margin_rad == panda.JOINT_MARGIN_RAD == pytest.approx(0.05)
 
 
 # --- against franky-sim in a process of its own ---------------------------------------------
@@ -225,9 +226,10 @@ def test_a_lost_connection_is_found_within_100_ms(franky_server, how):
 
 @pytest.mark.slow
 @pytest.mark.timeout(60)
-def test_the_hardware_station_keeps_real_time_itself(franky_server):
+def test_the_hardware_station_keeps_the_robots_time_itself(franky_server):
     """No real-time rate set on the simulator, and a stall in between: the driver paces the
-    diagram to the wall clock and does not play the stalled time fast afterwards."""
+    diagram to the robot's clock (franky-sim's runs slower than the wall clock on a loaded
+    machine; a real robot's is real time) and does not play the stalled time fast afterwards."""
     from pydrake.systems.analysis import Simulator
 
     from ttp_drake.hardware.franka import connect
@@ -239,13 +241,16 @@ def test_the_hardware_station_keeps_real_time_itself(franky_server):
     ctx = sim.get_mutable_context()
     station.GetInputPort("hand.position").FixValue(ctx, [0.08])
     station.GetInputPort("panda.position").FixValue(ctx, np.array(robot.current_joint_state.position))
-    t0 = time.monotonic()
-    sim.AdvanceTo(1.0)
-    first = time.monotonic() - t0
+    sim.AdvanceTo(0.05)  # the stream runs: paced on the robot's clock from here
+
+    def robot_s_to(t_s):
+        r0 = robot.state.time.to_sec()
+        sim.AdvanceTo(t_s)
+        return robot.state.time.to_sec() - r0
+
+    first = robot_s_to(1.05)
     time.sleep(0.3)  # the diagram stalls (perception, planning)
-    t0 = time.monotonic()
-    sim.AdvanceTo(1.5)
-    after = time.monotonic() - t0
+    after = robot_s_to(1.55)
     assert 0.95 < first < 1.5 and 0.45 < after < 0.8, (first, after)
 
 
@@ -341,3 +346,25 @@ def test_a_signal_to_a_process_running_a_motion_stops_the_arm(franky_server, sig
     robot, _ = connect("127.0.0.1", realtime=False, with_gripper=False)
     _, moved = _still(robot)
     assert moved < 3e-3, moved
+
+
+def test_the_planners_postures_keep_the_envelopes_margin():
+    """A hand pose the arm reaches with joint 5 0.01 rad from its stop (where the rack pull took
+    it, 2.888 rad): the planner's inverse kinematics moves the posture inside the ranges less
+    the margin the default envelope keeps; and no posture of the closed loop's plans is refused
+    by the default envelope (joint ranges, workspace, keep-out boxes)."""
+    from ttp_drake.hardware.tracking import closed_loop_plans
+    from ttp_drake.scene import motions
+
+    model = motions.arm_model()
+    env = _envelope()
+    assert np.all(env.q_lo == np.add(panda.Q_MIN, panda.JOINT_MARGIN_RAD))
+    q_near = HOME.copy()
+    q_near[4] = panda.Q_MAX[4] - 0.01
+    X = motions.tcp_pose(model, q_near)
+    q = motions.solve_ik(model, X, q_near)
+    assert np.all(q >= env.q_lo) and np.all(q <= env.q_hi), q
+    assert motions.tcp_pose(model, q).translation() == pytest.approx(X.translation(), abs=1.5e-3)
+    for _, plan in closed_loop_plans(model, HOME):
+        for w in plan:
+            env.check_position(w.q)

@@ -10,6 +10,7 @@ import math
 from dataclasses import dataclass, field
 
 from ttp_drake.errors import field_error
+from ttp_drake.scene import panda
 from ttp_drake.task import layout
 
 
@@ -48,7 +49,8 @@ def default_keep_out() -> list[Box]:
 class SafetySettings:
     """The envelope every target must be inside before it is sent (`hardware.envelope`)."""
 
-    position_margin_rad: float = 0.05  # kept clear of each end of every joint's range
+    # kept clear of each end of every joint's range: the planner's own margin by default
+    position_margin_rad: float = panda.JOINT_MARGIN_RAD
     dynamics_margin: float = 0.1  # fraction of each velocity/acceleration/jerk limit never used
     workspace: Box = field(default_factory=default_workspace)
     keep_out: list[Box] = field(default_factory=default_keep_out)

@@ -90,6 +90,8 @@ class LcmArmGate(LeafSystem):
         self._safety = envelope.settings
         self._cause: str | None = None
         self._utime, self._utime_seen = None, time.monotonic()
+        # a lost connection: how long the status had not advanced when it was found
+        self.detected_after_s: float | None = None
         self._q_measured = np.asarray(q_measured0, float)
         self._started = False
         self._target = self.DeclareVectorInputPort("panda.position", 7)
@@ -134,6 +136,7 @@ class LcmArmGate(LeafSystem):
         if msg.utime != self._utime:
             self._utime, self._utime_seen = msg.utime, now
         elif now - self._utime_seen > self._safety.fault_timeout_s:
+            self.detected_after_s = now - self._utime_seen
             raise FrankaError(f"no new {STATUS_CHANNEL} for {1000 * (now - self._utime_seen):.0f} ms: the "
                               "connection to the driver is lost")
         # (kOther is what a sender that does not know the mode, such as Drake's simulated one, says)

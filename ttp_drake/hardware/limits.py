@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ttp_drake.scene import panda
+
 
 @dataclass(frozen=True)
 class RobotLimits:
@@ -31,9 +33,9 @@ class RobotLimits:
 
 PANDA = RobotLimits(
     "panda",
-    q_min=(-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973),
-    q_max=(2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973),
-    v_max=(2.1750, 2.1750, 2.1750, 2.1750, 2.6100, 2.6100, 2.6100),
+    q_min=panda.Q_MIN,  # the simulated Panda's and the planner's
+    q_max=panda.Q_MAX,
+    v_max=panda.V_MAX,
     a_max=(15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0),
     j_max=(7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0),
     tau_max=(87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0),

@@ -130,6 +130,13 @@ def _solve_ik(model: ArmModel, X_WG: RigidTransform, q_seed, pos_tol_m: float, r
     seed = np.zeros(plant.num_positions())
     seed[arm_idx] = q_seed
     prog.AddQuadraticErrorCost(np.eye(len(arm_idx)), seed[arm_idx], q_var[arm_idx])
+    # The joint ranges less the margin the hardware's envelope keeps (the plant's limits are the
+    # stops): a solution inside the margin band is solved again from where it is with these
+    # bounds; where none is (a pose only the last of a joint's range reaches) it stays as found,
+    # and the envelope refuses it on a real arm.
+    m = panda.JOINT_MARGIN_RAD
+    lo, hi = np.add(panda.Q_MIN, m), np.subtract(panda.Q_MAX, m)
+    bounds = prog.AddBoundingBoxConstraint(panda.Q_MIN, panda.Q_MAX, q_var[arm_idx]).evaluator()
     fingers = [i for i in range(plant.num_positions()) if i not in arm_idx]
     for i in fingers:
         prog.AddBoundingBoxConstraint(0.04, 0.04, q_var[i])
@@ -148,6 +155,17 @@ def _solve_ik(model: ArmModel, X_WG: RigidTransform, q_seed, pos_tol_m: float, r
         result = Solve(prog)
         if result.is_success():
             q = np.asarray(result.GetSolution(q_var))[arm_idx]
+            if np.any(q < lo) or np.any(q > hi):
+                bounds.set_bounds(lo, hi)
+                guess[arm_idx] = np.clip(q, lo, hi)
+                prog.SetInitialGuess(q_var, guess)
+                inside = Solve(prog)
+                bounds.set_bounds(panda.Q_MIN, panda.Q_MAX)
+                q_in = np.clip(np.asarray(inside.GetSolution(q_var))[arm_idx], lo, hi)  # (its tolerance)
+                # the same branch only (a dense path's next point must not jump), and clear
+                if (inside.is_success() and float(np.max(np.abs(q_in - q))) <= MAX_PATH_STEP_RAD
+                        and (model.clear is None or model.clear(q_in))):
+                    q = q_in
             if model.clear is None or model.clear(q):
                 return q, collided
             collided = True

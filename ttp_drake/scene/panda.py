@@ -32,6 +32,10 @@ TCP_M = 0.1034  # hand TCP beyond the flange
 HAND_YAW_RAD = -math.pi / 4
 Q_MIN = (-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973)
 Q_MAX = (2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973)
+# Kept clear of each end of every joint's range: by the planner's postures (`motions.solve_ik`)
+# and, by default, by the hardware's safety envelope, which refuses targets closer (so a plan
+# is never one the real arm's envelope refuses).
+JOINT_MARGIN_RAD = 0.05
 V_MAX = (2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61)
 TAU_MAX = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)
 LINK_MASS_KG = (4.971, 0.647, 3.229, 3.588, 1.226, 1.667, 0.736)
