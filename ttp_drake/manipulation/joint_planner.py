@@ -17,7 +17,6 @@ from ttp_drake.scene import panda
 STEP_RAD = 0.35  # the largest joint's travel per tree extension
 MAX_SAMPLES = 400
 SHORTCUT_TRIES = 60
-_LIMIT_MARGIN_RAD = 0.05  # samples keep this far from the joint stops
 
 
 class _Tree:
@@ -66,8 +65,9 @@ def rrt_connect(q_start, q_goal, clear: Callable[[np.ndarray], bool],
     clear, or None if MAX_SAMPLES samples found none."""
     q_start, q_goal = np.asarray(q_start, float), np.asarray(q_goal, float)
     rng = np.random.default_rng(seed)
-    lo = np.asarray(panda.Q_MIN, float) + _LIMIT_MARGIN_RAD
-    hi = np.asarray(panda.Q_MAX, float) - _LIMIT_MARGIN_RAD
+    # samples keep the margin the hardware's envelope keeps from the joint stops
+    lo = np.asarray(panda.Q_MIN, float) + panda.JOINT_MARGIN_RAD
+    hi = np.asarray(panda.Q_MAX, float) - panda.JOINT_MARGIN_RAD
     a, b = _Tree(q_start), _Tree(q_goal)
     swapped = False  # a grows from the goal
     for _ in range(MAX_SAMPLES):
