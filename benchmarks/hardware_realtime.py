@@ -1,6 +1,8 @@
 """Does the hardware station hold real time with three cameras? franky-sim on 127.0.0.1 and
-three librealsense software devices fed the simulated cameras' images at 30 fps; prints the
-real-time factor of 3 s of the station. Usage, from the repository root:
+three librealsense software devices fed the simulated cameras' images at 30 fps; prints how
+long 3 s of the station took on the robot's clock (the arm driver keeps the diagram at it: a
+real robot's is real time; franky-sim's runs slower than the wall clock on a loaded machine)
+and on the wall clock. Usage, from the repository root:
 
     python benchmarks/hardware_realtime.py
 """
@@ -43,14 +45,15 @@ def main() -> None:
         ctx = sim.get_mutable_context()
         station.GetInputPort("panda.position").FixValue(ctx, np.array(robot.current_joint_state.position))
         station.GetInputPort("hand.position").FixValue(ctx, [float(gripper.width)])
-        t0 = time.monotonic()
+        t0, r0 = time.monotonic(), robot.state.time.to_sec()
         while ctx.get_time() < 3.0:
             for cam, (rgb, depth) in zip(cams, images):  # what three cameras deliver at 30 fps
                 cam.push(rgb, depth)
             sim.AdvanceTo(ctx.get_time() + 1 / 30)
-        wall = time.monotonic() - t0
-    print(f"three cameras at 30 fps: 3.0 s of the hardware station in {wall:.2f} s "
-          f"(real-time factor {3.0 / wall:.2f})")
+        wall, clock = time.monotonic() - t0, robot.state.time.to_sec() - r0
+    print(f"three cameras at 30 fps: 3.0 s of the hardware station in {clock:.2f} s of the robot's clock "
+          f"(real-time factor {3.0 / clock:.2f}), {wall:.2f} s of the wall clock (franky-sim's clock at "
+          f"{clock / wall:.2f}x)")
 
 
 if __name__ == "__main__":
