@@ -197,7 +197,7 @@ def test_a_bad_target_mid_motion_is_not_sent_and_stops_the_arm(franky_server):
     coasted, moved = _still(robot, q_stop)
     assert coasted < 0.1 and moved < 3e-3, (coasted, moved)  # before: +0.58 rad in 3 s
     print(f"bad target: stop motion {1000 * driver.stop_s:.0f} ms, coasted {coasted:.4f} rad "
-          f"(franky-sim's servo lag), then {moved:.5f} rad in 0.5 s")
+          f"(decelerating), then {moved:.5f} rad in 0.5 s")
     sim.Initialize()
     with pytest.raises(FrankaError, match="the arm was stopped: joint 4"):  # it stays stopped
         sim.AdvanceTo(ctx.get_time() + 0.1)
