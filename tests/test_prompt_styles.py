@@ -126,3 +126,38 @@ def test_evaluate_command_prompt_style(tmp_path, capsys):
     assert len(err) == 1 and "--prompt-style: 'sloppy': must be one of" in err[0]
     assert cli.main(["evaluate", "--setting", "seen", "--prompt-style", f"imported:{tmp_path / 'none'}"]) == 2
     assert "is not a directory" in capsys.readouterr().err
+
+
+def test_a_tidy_person_pushes_racks_in_before_a_sink_drop_and_still_shows_the_preference():
+    from ttp_drake.task import evidence
+
+    for i in range(4):  # without tidy_rate the traits of a seed are the same as always
+        draw = D.PersonTraits.draw
+        assert draw(np.random.default_rng(i)) == draw(np.random.default_rng(i), 0.0)
+    toggled_around_sinks = 0
+    for i in range(12):
+        pref = PREFS[i % len(PREFS)]
+        s = D.record_person(pref, np.random.default_rng(i), tidy_rate=1.0)
+        assert s.final_state.is_done()
+        for k, st in enumerate(s.steps):
+            if st.action.kind == "sink":
+                assert not any(st.state.rack_out.values())
+                toggled_around_sinks += k > 0 and s.steps[k - 1].action.kind == "toggle"
+        assert evidence.admits(evidence.shown([st.state for st in s.steps], s.actions), pref)
+    assert toggled_around_sinks > 0
+
+
+def test_generate_writes_tidy_person_sessions_and_resumes_them(tmp_path):
+    from ttp_drake.task.generate import generate, session_files
+    from ttp_drake.task.session import Session
+
+    prefs = PREFS[:2]
+    r = generate(tmp_path, prefs, 2, "person_tidy", 1, workers=1, progress=False)
+    assert r.written == 4
+    again = generate(tmp_path, prefs, 2, "person_tidy", 1, workers=1, progress=False)
+    assert again.written == 0 and again.skipped == 4
+    for paths in session_files(tmp_path).values():
+        for f in paths:
+            s = Session.load(f)
+            assert s.source == "person_tidy"
+            assert all(not any(st.state.rack_out.values()) for st in s.steps if st.action.kind == "sink")

@@ -15,12 +15,14 @@ def register(sub) -> None:
                    help="preference YAML (default: the 7 training preferences)")
     g.add_argument("--sessions-per-preference", type=COUNT, default=100, metavar="N",
                    help="sessions written per preference")
-    g.add_argument("--setting", choices=("full", "dynamic", "person"), default="full",
+    g.add_argument("--setting", choices=("full", "dynamic", "person", "person_tidy"), default="full",
                    help="full: every dish on the counter from the start; dynamic: 40%% at first, then "
                         "one more after each action once those are loaded; person: the person "
                         "demonstrator (task/demonstrations.py: any order within the rules that shows "
                         "the preference, visibility, 6-18 dishes, capacity and pose noise drawn per "
-                        "session), prompts for training")
+                        "session), prompts for training; person_tidy: the same person, tidy (racks "
+                        "pushed in before a sink drop, the door shut between dishes, as in the "
+                        "authors' partial-visibility sessions)")
     g.add_argument("--seed", type=SEED, default=0, metavar="S",
                    help="seed of the scenes (the sessions depend on it alone, not on --workers)")
     g.add_argument("--workers", type=THREADS, default=None, help="processes (default: all cores)")

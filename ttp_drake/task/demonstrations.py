@@ -20,7 +20,10 @@ or any), when a rack is full to them (the rules' capacity, or after 2-8 dishes: 
 of its categories go to the sink, as in the authors' recordings), whether the other rack is
 pushed in before one is pulled out, full or partial visibility, 6-18 dishes (all the counter's
 reachable part holds), and the pose
-noise of perception on the dishes it is seen with (a few millimetres, a degree or two).
+noise of perception on the dishes it is seen with (a few millimetres, a degree or two). A *tidy*
+person (`tidy_rate`; `ttp-drake generate --setting person_tidy`) also pushes the racks in before
+every sink drop and shuts the door while waiting for the next dish, as the authors'
+partial-visibility sessions do; the `person` prompt style never draws one.
 """
 
 from __future__ import annotations
@@ -62,16 +65,20 @@ class PersonTraits:
     setting: str  # full | dynamic
     num_dishes: int
     pose_noise_m: float
+    tidy: bool = False  # pushes racks in before a sink drop, shuts the door while waiting for dishes
 
     @staticmethod
-    def draw(rng: np.random.Generator) -> PersonTraits:
+    def draw(rng: np.random.Generator, tidy_rate: float = 0.0) -> PersonTraits:
+        """`tidy_rate`: how often a person is tidy (drawn last, and only when above 0, so the
+        other traits of a seed are those drawn without it)."""
         cap = {r: int(rng.integers(2, MAX_DISHES_PER_RACK + 1)) if rng.random() < 0.4 else MAX_DISHES_PER_RACK
                for r in RACKS}
         return PersonTraits(
             random_dish=bool(rng.random() < 0.5), random_candidate=bool(rng.random() < 0.5), capacity=cap,
             both_racks_out=bool(rng.random() < 0.3), setting="dynamic" if rng.random() < 0.35 else "full",
             num_dishes=int(rng.integers(PERSON_DISHES[0], PERSON_DISHES[1] + 1)),
-            pose_noise_m=float(rng.uniform(*POSE_NOISE_M)) if rng.random() < 0.5 else 0.0)
+            pose_noise_m=float(rng.uniform(*POSE_NOISE_M)) if rng.random() < 0.5 else 0.0,
+            tidy=bool(tidy_rate > 0 and rng.random() < tidy_rate))
 
 
 def person_action(state: State, pref: Preference, traits: PersonTraits,
@@ -86,6 +93,8 @@ def person_action(state: State, pref: Preference, traits: PersonTraits,
             free = state.remaining_candidates(rack_name, cat)
             full = len(state.in_rack(rack_name)) >= traits.capacity[rack_name]
             if not free or full:
+                if traits.tidy and any(state.rack_out.values()):  # the authors' sessions do this
+                    return Action("toggle", next(r for r in RACKS if state.rack_out[r]))
                 d = waiting[int(rng.integers(len(waiting)))] if traits.random_dish else nearest_dish(waiting)
                 return Action("sink", d.id)
             if not state.door_open:
@@ -103,8 +112,8 @@ def person_action(state: State, pref: Preference, traits: PersonTraits,
     for rack_name in RACKS:
         if state.rack_out[rack_name]:
             return Action("toggle", rack_name)
-    if state.door_open and not state.hidden_dishes():
-        return Action("toggle", "door")
+    if state.door_open and (traits.tidy or not state.hidden_dishes()):
+        return Action("toggle", "door")  # a tidy person shuts it while waiting for the next dish
     return None
 
 
@@ -124,11 +133,11 @@ def with_pose_noise(state: State, sigma_m: float, rng: np.random.Generator) -> S
 
 
 def record_person(pref: Preference, rng: np.random.Generator, traits: PersonTraits | None = None,
-                  seed: int | None = None) -> Session:
-    traits = traits or PersonTraits.draw(rng)
+                  seed: int | None = None, tidy_rate: float = 0.0) -> Session:
+    traits = traits or PersonTraits.draw(rng, tidy_rate)
     scene = with_pose_noise(fitting_scene(rng, traits.num_dishes), traits.pose_noise_m, rng)
     return record_policy(scene, pref, traits.setting, rng, lambda s: person_action(s, pref, traits, rng),
-                         seed=seed, source="person")
+                         seed=seed, source="person_tidy" if traits.tidy else "person")
 
 
 def fitting_scene(rng: np.random.Generator, n: int, categories=None) -> State:

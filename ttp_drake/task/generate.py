@@ -54,10 +54,11 @@ def session_path(out_dir: Path, pref: Preference, index: int) -> Path:
 def make_session(pref: Preference, index: int, setting: str, seed: int,
                  scene_kind: str | None = None):
     """One session: the expert in `setting`, or (`setting` "person") the person demonstrator
-    of `task.demonstrations`, who draws their own visibility and number of dishes."""
+    of `task.demonstrations`, who draws their own visibility and number of dishes ("person_tidy":
+    a tidy one, who pushes racks in before a sink drop and shuts the door between dishes)."""
     rng = session_rng(seed, pref, index)
-    if setting == "person":
-        return record_person(pref, rng, seed=seed)
+    if setting in ("person", "person_tidy"):
+        return record_person(pref, rng, seed=seed, tidy_rate=1.0 if setting == "person_tidy" else 0.0)
     lo, hi = DISHES_RANGE[scene_kind or setting]
     initial = random_scene(rng, int(rng.integers(lo, hi + 1)))
     return record_expert(initial, pref, setting, rng, seed=seed)
@@ -79,7 +80,8 @@ def _job(args) -> int:
         except UserError:
             damaged = 1
         else:
-            kind = "person" if old.source == "person" else old.setting  # a person draws the visibility
+            # a person draws the visibility: their sessions are told apart by their source
+            kind = old.source if old.source.startswith("person") else old.setting
             if (old.seed, kind, old.preference.canonical_name) != (seed, setting, pref.canonical_name):
                 raise UserError(f"{path}: was generated with seed {old.seed}, setting {kind}, "
                                 f"preference {old.preference.canonical_name}; this run has seed {seed}, "
