@@ -50,3 +50,16 @@ def test_scenes_spawn_only_where_the_arm_reaches():
     for n in (6, 10, 18):
         for d in random_scene(rng, n).dishes:
             assert layout.spawn_reachable(d.pose_counter[0], d.pose_counter[1])
+
+
+@pytest.mark.slow
+def test_the_arm_has_a_plan_for_every_expert_action_of_a_bench_scene(tmp_path):
+    """`bench plans`: the closed loop's planner, on the true poses of an episode benchmark
+    scene, finds a joint plan for each of the expert's actions (the door, both racks, and
+    every dish, small plates in the tines included)."""
+    out = tmp_path / "plans.json"
+    assert main(["bench", "plans", "--scenes", "1", "--seed", "0", "--dishes", "6", "--json", str(out)]) == 0
+    rep = json.loads(out.read_text())
+    steps = rep["rows"][0]["steps"]
+    assert {s["category"] for s in steps if "category" in s} >= {"small_plate", "big_plate", "small_bowl"}
+    assert rep["dish_planned_rate"] == 1.0 and rep["toggle_planned_rate"] == 1.0, rep["failures"]

@@ -16,6 +16,7 @@ BENCHMARKS: dict[str, str] = {
     "station": "ttp_drake.bench.station",
     "episode": "ttp_drake.bench.episode",
     "grasps": "ttp_drake.bench.grasps",
+    "plans": "ttp_drake.bench.plans",
 }
 
 

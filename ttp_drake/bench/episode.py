@@ -11,6 +11,7 @@ shipped TTP, or the scripted expert (`--policy expert`, the planner's upper boun
 
 from __future__ import annotations
 
+import re
 import time
 
 
@@ -47,6 +48,14 @@ def _episode_row(rep, wall_s: float, policy_name: str) -> dict:
     return out
 
 
+def scene_pref(seed: int, index: int):
+    """Scene `index` of a seed: (its unseen-test preference, the seed of its random scene)."""
+    from ttp_drake.task.preferences import unseen_test
+
+    prefs = unseen_test()
+    return prefs[(seed * 7919 + index) % len(prefs)], 1_000_003 * (seed + 1) + index
+
+
 def scene_case(seed: int, index: int, dishes: int):
     """Scene `index` of a seed: (scenario, prompt, expected place of each station dish)."""
     import numpy as np
@@ -54,16 +63,13 @@ def scene_case(seed: int, index: int, dishes: int):
     from ttp_drake.scenario import RandomDishes, load_scenario
     from ttp_drake.task.generate import make_session
     from ttp_drake.task.policy import prompt_from_session
-    from ttp_drake.task.preferences import unseen_test
     from ttp_drake.task.scenes import random_scene
     from ttp_drake.task.session import record_expert
 
-    prefs = unseen_test()
-    pref = prefs[(seed * 7919 + index) % len(prefs)]
+    pref, scene_seed = scene_pref(seed, index)
     prompt = prompt_from_session(make_session(pref, index, "full", seed), f"scene {index} prompt")
     scenario = load_scenario(None, "default")
     scenario.dishes = []
-    scene_seed = 1_000_003 * (seed + 1) + index
     scenario.random_dishes = RandomDishes(count=dishes, seed=scene_seed)
     # The station spawns exactly this state (`station.dish_spawns`): the expert says where each goes.
     initial = random_scene(np.random.default_rng(scene_seed), dishes)
@@ -93,14 +99,17 @@ def run_scene(job: tuple) -> dict:
     return row
 
 
-def _failure_causes(rows: list[dict]) -> dict[str, int]:
-    import re
+def cause_of(reason: str) -> str:
+    """A failure's cause, for counting: its first clause, numbers replaced by #."""
+    return re.sub(r"[-+]?\d+(\.\d+)?", "#", reason.split(":")[0])[:80]
 
+
+def _failure_causes(rows: list[dict]) -> dict[str, int]:
     causes: dict[str, int] = {}
     for r in rows:
         for s in r["steps"]:
             if not s["ok"]:
-                c = re.sub(r"[-+]?\d+(\.\d+)?", "#", s["reason"].split(":")[0])[:80]
+                c = cause_of(s["reason"])
                 causes[c] = causes.get(c, 0) + 1
         if r["failure"]:
             c = "episode ended: " + re.sub(r"[-+]?\d+(\.\d+)?", "#", r["failure"].split(":")[-1].strip())[:70]

@@ -53,7 +53,7 @@ def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q
     # The category pinches first: in physics they picked 12 of 12 dishes where the cloud's
     # antipodal grasps picked 10 (`ttp-drake bench grasps`); the cloud's follow them.
     cands = G.select_grasps(model, od.category, od.pose_W, q_now, obstacles(perceived, od.ref),
-                            top_k=8) + list(grasps or [])
+                            top_k=12) + list(grasps or [])
     k = skip_grasps % len(cands) if cands else 0
     cands = cands[k:] + cands[:k]
     if not cands:

@@ -22,7 +22,7 @@ from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 from ttp_drake.manipulation.grasp_sampler import GraspCandidate, GraspRequest, ScoreWeights, grasp_score
 from ttp_drake.manipulation.hand_collision import pad_span_G
 from ttp_drake.scene import motions
-from ttp_drake.scene.dishes import WALL_M
+from ttp_drake.scene.dishes import WALL_M, pinched_wall, wall_flare_rad
 from ttp_drake.task.categories import category
 
 PRE_GRASP_M = 0.12  # straight above the grasp, where the descent starts
@@ -87,9 +87,15 @@ def pinch_poses(category_name: str, pose_W: Sequence[float]) -> list[RigidTransf
         axis, r, z = c, min(hx, hy) - WALL_M / 2, c[2] + hz - 0.03
         angles = list(ANGLES)
     elif category_name in ("small_bowl", "big_bowl"):
+        # The flared wall, the pads along it; then upright pads at the rim, for where the tilted
+        # hand cannot go (the dish then turns in the hand as the wall comes to lie along them).
+        along = [_along_wall(category_name, c, R_yaw @ np.array([math.cos(a), math.sin(a), 0.0]), hz - 0.02)
+                 for a in ANGLES]
         axis, r, z = c, min(hx, hy) - WALL_M / 2, c[2] + hz - 0.02
-        angles = list(ANGLES)
-    else:  # plates: the rim, fingertips above the plate's base
+        return along + [RigidTransform(hand_down(n), [*(axis + r * n)[:2], z])
+                        for n in (R_yaw @ np.array([math.cos(a), math.sin(a), 0.0]) for a in ANGLES)]
+    else:  # plates: the rim, fingertips above the plate's base (a tilted hand's open finger
+        # would reach down to the counter)
         axis, r, z = c, min(hx, hy) - WALL_M / 2 - 0.002, c[2] - hz + 0.016
         angles = list(ANGLES)
     out = []
@@ -98,6 +104,23 @@ def pinch_poses(category_name: str, pose_W: Sequence[float]) -> list[RigidTransf
         p = axis + r * n
         out.append(RigidTransform(hand_down(n), [p[0], p[1], z]))
     return out
+
+
+def _along_wall(category_name: str, c: np.ndarray, n: np.ndarray, z_O: float) -> RigidTransform:
+    """The pinch across a flared wall at height z_O (body frame) on the side `n` (outwards):
+    fingertips on the wall's mid-surface, the hand tilted by the wall's lean so the pads lie
+    along the wall. Held with upright pads, such a dish turns in the hand under its weight
+    until its wall lies along them (a pad's contact with a leaning wall is at one edge)."""
+    r_bot, r_top, z_bot, z_top = pinched_wall(category_name)
+    r = r_bot + (r_top - r_bot) * (z_O - z_bot) / (z_top - z_bot) + WALL_M / 2
+    lean = wall_flare_rad(category_name)
+    R = hand_down(n)
+    # Of the two turns about the hand's x (the wall's tangent), the one that points the
+    # fingertips down the wall, inwards.
+    R = max((R @ RotationMatrix.MakeXRotation(s * lean) for s in (1.0, -1.0)),
+            key=lambda Rt: -float(Rt.matrix()[:, 2] @ n))
+    p = c + r * n
+    return RigidTransform(R, [p[0], p[1], c[2] + z_O])
 
 
 def fingers_clear(X_WG: RigidTransform, obstacles: Sequence[tuple[np.ndarray, np.ndarray]],
@@ -121,14 +144,16 @@ def select_grasps(model: motions.ArmModel, category_name: str, pose_W: Sequence[
     for X in pinch_poses(category_name, pose_W):
         if not fingers_clear(X, obstacles):
             continue
-        X_pre = RigidTransform(X.rotation(), X.translation() + [0, 0, PRE_GRASP_M])
+        X_pre = Grasp(X, None, None).X_WPre
         try:
             q_pre = motions.solve_ik(model, X_pre, q_seed)
             q = motions.solve_ik(model, X, q_pre)
         except motions.IkFailed:
             continue
         found.append(Grasp(X, q, q_pre))
-    found.sort(key=lambda g: float(np.linalg.norm(g.q_pre - np.asarray(q_seed))))
+    # Pads along the dish's wall (a tilted hand) first: the dish does not turn in the hand.
+    found.sort(key=lambda g: (round(-float(g.X_WG.rotation().matrix()[2, 2]), 3),
+                              float(np.linalg.norm(g.q_pre - np.asarray(q_seed)))))
     return found[:top_k]
 
 

@@ -61,6 +61,8 @@ def hand_boxes_G(width_m: float = OPEN_M) -> tuple[HandBox, ...]:
             out.append(HandBox(p.name, c, 0.5 * np.array(p.size)))
     for side, name in ((1, "left"), (-1, "right")):
         for p in panda.finger_parts(side):
+            if not p.visual:  # the pad's contact grid: inside the pad's box
+                continue
             if p.shape != "box" or any(p.rpy):
                 raise ValueError(f"finger part {p.name}: only axis-aligned boxes are checked")
             c = np.array([p.xyz[0], p.xyz[1] + side * width_m / 2, p.xyz[2] + panda.PALM_HEIGHT_M + z_hand])

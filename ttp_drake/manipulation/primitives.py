@@ -225,9 +225,11 @@ def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str
     approach = place_approach(X_place, X_OG.inverse(), category_name, above_m)
     picked = _pick(model, q_start, t0_s, grasp, X_lift)
 
+    carrying = model.holding(category_name, X_OG.inverse()) if model.holding else model
+
     def build(q_above):
         plan = list(picked)
-        _free_move(model, plan, q_above, 0.0, 0.8, 1.5, "carrying over the target")
+        _free_move(carrying, plan, q_above, 0.0, 0.8, 1.5, "carrying over the target")
         t = plan[-1].t_s
         for X_a, X_b in zip(approach, approach[1:]):
             plan += _line(model, X_a, X_b, plan[-1].q, t, t + 1.2, 0.0, "placing")
@@ -285,7 +287,9 @@ def pick_and_drop_in_sink(model, q_start, t0_s: float, grasp: Grasp, category_na
     plan = _pick(model, q_start, t0_s, grasp, X_lift)
     t = plan[-1].t_s
     q_drop = _ik(model, X_drop, plan[-1].q, "over the sink")
-    _free_move(model, plan, q_drop, 0.0, 0.8, 1.0, "carrying over the sink")
+    X_GO = grasp.X_WG.inverse() @ _X_WO(pose_W)
+    _free_move(model.holding(category_name, X_GO) if model.holding else model, plan, q_drop, 0.0, 0.8, 1.0,
+               "carrying over the sink")
     t = plan[-1].t_s
     plan += [W(t + 0.5, q_drop, OPEN_M), W(t + 1.0, q_drop, OPEN_M)]
     return plan

@@ -16,20 +16,23 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
+from pydrake.geometry import Box
 from pydrake.math import RigidTransform
 
 from ttp_drake.manipulation import grasps as G
 from ttp_drake.manipulation import primitives as P
 from ttp_drake.scene import motions, panda
 from ttp_drake.task import layout
-from ttp_drake.task.categories import CATEGORY_NAMES
+from ttp_drake.task.categories import CATEGORY_NAMES, category
 from ttp_drake.task.scenes import counter_pose
 
 ENV_PADDING_M = 0.005  # links and hand keep this far from the furniture
 EDGE_STEP_RAD = 0.05
+HELD_GROUP = "held dish"
+HELD_SHRINK_M = 0.01  # the held dish's box, this far inside its bounding box
 COUNTER_PROBES = ("cup", "big_plate")  # the shortest rim and the widest dish
 
 
@@ -93,19 +96,31 @@ class Workcell:
             return c
 
         self._make_checker = checker
+        self._hand_body = plant.GetBodyByName("panda_hand", hand)
+        self._X_HT = plant.GetFrameByName("panda_hand_tcp", hand).GetFixedPoseInBodyFrame()
         self._checkers: dict[tuple, object] = {}
+        self._held: dict[tuple, tuple] = {}  # what each holding checker has in the hand
         self.checker = self._get(False, None)
         self._ctx = plant.CreateDefaultContext()
 
-    def _get(self, hand_may_touch: bool, moved: str | None):
-        key = (hand_may_touch, moved)
+    def _get(self, hand_may_touch: bool, moved: str | None, held=None):
+        key = (hand_may_touch, moved, held is not None)
         if key not in self._checkers:
-            self._checkers[key] = self._make_checker(*key)
-        return self._checkers[key]
+            self._checkers[key] = self._make_checker(hand_may_touch, moved)
+        c = self._checkers[key]
+        if held is not None and self._held.get(key) != held:
+            category_name, X_GO = held
+            c.RemoveAllAddedCollisionShapes(HELD_GROUP)
+            # The dish's box, a little inside its bounding box: it leaves its rest (a rack's
+            # wires, the counter) within the padding.
+            size = [2 * max(h - HELD_SHRINK_M, 0.005) for h in category(category_name).half_extents_m]
+            c.AddCollisionShapeToBody(HELD_GROUP, self._hand_body, Box(*size), self._X_HT @ X_GO)
+            self._held[key] = held
+        return c
 
     def collision_free(self, q_arm, width_m: float, dishwasher_q: Sequence[float],
-                       hand_may_touch: bool = False, moved: str | None = None) -> bool:
-        c = self._get(hand_may_touch, moved)
+                       hand_may_touch: bool = False, moved: str | None = None, held=None) -> bool:
+        c = self._get(hand_may_touch, moved, held)
         return bool(c.CheckConfigCollisionFree(self._full_q(q_arm, width_m, dishwasher_q)))
 
     def _full_q(self, q_arm, width_m: float, dishwasher_q: Sequence[float]) -> np.ndarray:
@@ -119,11 +134,12 @@ class Workcell:
         return p.GetPositions(ctx).copy()
 
     def edge_free(self, q_a, q_b, width_m: float, dishwasher_q: Sequence[float],
-                  hand_may_touch: bool = False, moved: str | None = None) -> bool:
+                  hand_may_touch: bool = False, moved: str | None = None, held=None) -> bool:
         """Whether the straight joint move from q_a to q_b keeps clear, checked every
         EDGE_STEP_RAD of the largest joint's travel. A move that starts in contact (the hand
-        still at a handle it let go of) may leave it: it must be clear once it is."""
-        c = self._get(hand_may_touch, moved)
+        still at a handle it let go of) may leave it: it must be clear once it is. `held`:
+        (category, X_GO) of a dish in the hand, checked with it."""
+        c = self._get(hand_may_touch, moved, held)
         q_a, q_b = np.asarray(q_a, float), np.asarray(q_b, float)
         n = max(1, int(np.ceil(np.max(np.abs(q_b - q_a)) / EDGE_STEP_RAD)))
         left = False
@@ -146,12 +162,21 @@ class Workcell:
         self.model.edge_clear = lambda a, b: self.edge_free(a, b, width_m, dw, hand_may_touch, moved)
         self.model.rebind = lambda door_rad, moved=None: self.bind(
             (door_rad, *dw[1:]), hand_may_touch, moved, width_m)
+
+        def holding(category_name: str, X_GO: RigidTransform) -> motions.ArmModel:
+            held = (category_name, X_GO)
+            return replace(self.model, holding=None,
+                           clear=lambda q: self.collision_free(q, width_m, dw, hand_may_touch, moved, held),
+                           edge_clear=lambda a, b: self.edge_free(a, b, width_m, dw, hand_may_touch, moved,
+                                                                  held))
+
+        self.model.holding = holding
         return self.model
 
     def solve(self, X_WG: RigidTransform, dishwasher_q, width_m: float = P.OPEN_M,
               seeds: Iterable = (), hand_may_touch: bool = False) -> np.ndarray | None:
         """A collision-free IK solution for the hand at X_WG, or None."""
-        self.model.clear = self.model.edge_clear = self.model.rebind = None
+        self.model.clear = self.model.edge_clear = self.model.rebind = self.model.holding = None
         tried: list[np.ndarray] = []
         for seed in (*seeds, panda.HOME_Q, *motions.RESTARTS):
             try:

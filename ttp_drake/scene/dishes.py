@@ -8,6 +8,8 @@ stable rest under point contact), plates have a steep rim to pinch, the cup a ha
 
 from __future__ import annotations
 
+import math
+
 from ttp_drake.scene.sdf import Link, Part, link_sdf, model_sdf, ring
 from ttp_drake.task.categories import category
 
@@ -34,6 +36,23 @@ def _feet(c, r: float, z0: float, center=(0.0, 0.0), square: tuple[float, float]
              rgba=c, mu=DISH_MU, visual=False, massive=False)
         for i, (x, y) in enumerate(spots)
     ]
+
+
+def pinched_wall(name: str) -> tuple[float, float, float, float]:
+    """(inner radius at its bottom, inner radius at its top, z of its bottom, z of its top), in
+    the body frame, of the round wall that a rim pinch holds: a bowl's wall, a plate's rim,
+    a glass's wall (vertical)."""
+    hx, hy, hz = category(name).half_extents_m
+    r_top = min(hx, hy) - WALL_M
+    r_bot = {"small_bowl": 0.6 * r_top, "big_bowl": 0.6 * r_top,
+             "small_plate": r_top - 0.006, "big_plate": r_top - 0.006}.get(name, r_top)
+    return r_bot, r_top, -hz + LIFT_M, hz
+
+
+def wall_flare_rad(name: str) -> float:
+    """How far the pinched wall leans outwards from vertical (0 for a glass or a cup)."""
+    r_bot, r_top, z_bot, z_top = pinched_wall(name)
+    return math.atan2(r_top - r_bot, z_top - z_bot)
 
 
 def dish_parts(name: str) -> list[Part]:
@@ -64,21 +83,19 @@ def dish_parts(name: str) -> list[Part]:
                  (hx - 0.004, 0.0, 0.25 * (z1 + z0) + 0.005), rgba=c, mu=DISH_MU),
         ]
     if name == "glass":
-        r = min(hx, hy) - t
+        r_bot, r, _, _ = pinched_wall(name)
         return ring("wall", r, r, zw, z1, t, RING_N, c, DISH_MU) + _feet(c, r - 0.008, z0) + [
             Part("base", "cylinder", (r, 0.008), (0.0, 0.0, zw + 0.004), rgba=c, mu=DISH_MU)
         ]
     if name in ("small_bowl", "big_bowl"):
-        r_top = min(hx, hy) - t
-        r_bot = 0.6 * r_top
+        r_bot, r_top, _, _ = pinched_wall(name)
         return ring("wall", r_bot, r_top, zw, z1, t, RING_N, c, DISH_MU) + _feet(
             c, r_bot - 0.005, z0) + [
             Part("base", "cylinder", (r_bot + 0.002, 0.004), (0.0, 0.0, zw + 0.002),
                  rgba=c, mu=DISH_MU)
         ]
     if name in ("small_plate", "big_plate"):
-        r_top = min(hx, hy) - t
-        r_bot = r_top - 0.006  # a steep rim, pinched between the fingers
+        r_bot, r_top, _, _ = pinched_wall(name)  # a steep rim, pinched between the fingers
         n = RING_N if name == "small_plate" else RING_N_BIG
         return ring("rim", r_bot, r_top, zw, z1, t, n, c, DISH_MU) + _feet(
             c, r_bot - 0.01, z0) + [

@@ -81,6 +81,9 @@ class ArmModel:
     edge_clear: Callable[[np.ndarray, np.ndarray], bool] | None = None
     # Checks against the door at another angle from here on (a primitive that moved it).
     rebind: Callable[..., None] | None = None
+    # The same model with `clear` and `edge_clear` also checking a dish of a category held
+    # at X_GO (the dish's frame in the hand's TCP frame): for moves that carry it.
+    holding: Callable[[str, RigidTransform], ArmModel] | None = None
 
 
 def arm_model() -> ArmModel:

@@ -50,6 +50,11 @@ FINGER_SPEED_M_S = 0.1
 # steps through a 4 mm dish wall in one time step.
 FINGER_DAMPING = 400.0
 PAD_SIZE_M = (0.020, 0.008, 0.050)  # x (across the finger), y (thickness), z (along the finger)
+# A pad touches through a grid of boxes: point contact gives one contact per pair of
+# geometries, so a single box would hold a dish at one point, free to swing about the
+# closing axis as the arm carries it; points spread over the pad's face resist that by
+# friction, as a real pad's contact patch does.
+PAD_GRID = (3, 3)  # boxes across (x) and along (z) the finger
 PAD_MU = 1.2
 PALM_HEIGHT_M = 0.0584  # finger roots below the flange-side face of the hand
 HOME_Q = (0.0, -math.pi / 4, 0.0, -3 * math.pi / 4, 0.0, math.pi / 2, math.pi / 4)
@@ -133,7 +138,11 @@ def finger_parts(side: int) -> list[Part]:
     px, py, pz = PAD_SIZE_M
     return [
         Part("root", "box", (0.02, 0.016, 0.012), (0, side * (py + 0.008), 0.006), rgba=_DARK),
-        Part("pad", "box", (px, py, pz), (0, side * py / 2, 0.005 + pz / 2), rgba=_DARK, mu=PAD_MU),
+        Part("pad", "box", (px, py, pz), (0, side * py / 2, 0.005 + pz / 2), rgba=_DARK, collision=False),
+        *(Part(f"pad_contact{i}{j}", "box", (px / PAD_GRID[0], py, pz / PAD_GRID[1]),
+               (px * ((i + 0.5) / PAD_GRID[0] - 0.5), side * py / 2, 0.005 + pz * (j + 0.5) / PAD_GRID[1]),
+               visual=False, massive=False, mu=PAD_MU)
+          for i in range(PAD_GRID[0]) for j in range(PAD_GRID[1])),
     ]
 
 
