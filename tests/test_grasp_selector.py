@@ -379,7 +379,7 @@ def test_an_antipodal_grasp_places_the_dish_on_its_candidate(model, cat, rack):
             continue
         g, plan = plan
         closed = [w for w in plan if w.width_m == 0.0]
-        held = motions.tcp_pose(model, closed[-1].q) @ (P._X_WO(pose).inverse() @ g.X_WG).inverse()
+        held = motions.tcp_pose(model, closed[-1].q) @ P.held_X_OG(cat, pose, g.X_WG).inverse()
         assert held.translation() == pytest.approx(target[:3] + [0, 0, P.PLACE_DROP_M], abs=4e-3)
         if cat in layout.STAND_ON_EDGE:
             assert abs(held.rotation().matrix()[1, 2]) == pytest.approx(1.0, abs=1e-3), "face normal along y"

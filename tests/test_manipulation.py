@@ -170,3 +170,33 @@ def test_door_plans_grip_its_handle_on_both_ends_of_the_swing():
     # The push ends past the shut door's outer face.
     end = motions.tcp_pose(m, closing[-1].q).translation()
     assert end[0] < layout.DISHWASHER.front_x_m - layout.DISHWASHER.door_thickness_m
+
+
+@pytest.mark.parametrize("cat", ["small_plate", "big_plate"])
+def test_a_plate_pinched_at_its_rim_is_expected_to_hang_by_its_rims_lean(cat):
+    """With upright pads on a rim that leans outwards, the plate turns in the hand until the rim
+    lies along the pads: its centre goes down (along the approach) by the lean, so placing it
+    uses that pose, not the one it had on the counter."""
+    from ttp_drake.scene.dishes import wall_flare_rad
+
+    pose = _pose([0.40, -0.90, layout.COUNTER_TOP_Z_M + category(cat).half_extents_m[2]], 0.3)
+    X = G.pinch_poses(cat, pose)[0]
+    naive = (P._X_WO(pose).inverse() @ X).inverse()
+    held = P.held_X_OG(cat, pose, X).inverse()
+    r = float(np.linalg.norm(naive.translation()[:2]))
+    assert held.translation()[2] - naive.translation()[2] == pytest.approx(r * math.sin(wall_flare_rad(cat)), abs=3e-3)
+    tilt = math.acos(float(held.rotation().matrix()[:, 2] @ naive.rotation().matrix()[:, 2]))
+    assert tilt == pytest.approx(wall_flare_rad(cat), abs=1e-6)
+
+
+def test_a_bowl_is_pinched_with_the_pads_along_its_wall_and_held_as_it_was():
+    from ttp_drake.scene.dishes import wall_flare_rad
+
+    pose = _pose([0.40, -0.90, layout.COUNTER_TOP_Z_M + category("small_bowl").half_extents_m[2]])
+    X = G.pinch_poses("small_bowl", pose)[0]
+    approach = X.rotation().matrix()[:, 2]
+    assert math.acos(-approach[2]) == pytest.approx(wall_flare_rad("small_bowl"), abs=1e-6)
+    inwards = np.asarray(pose[:2]) - X.translation()[:2]
+    assert approach[:2] @ inwards > 0  # the fingertips point down the wall, towards the centre
+    naive = P._X_WO(pose).inverse() @ X
+    assert P.held_X_OG("small_bowl", pose, X).IsNearlyEqualTo(naive, 1e-9)

@@ -21,6 +21,7 @@ from ttp_drake.manipulation.clearance import holding_clear
 from ttp_drake.manipulation.grasps import Grasp, yaw_of
 from ttp_drake.manipulation.joint_planner import rrt_connect
 from ttp_drake.scene import motions, panda
+from ttp_drake.scene.dishes import wall_flare_rad
 from ttp_drake.scene.dishwasher import DOOR_HANDLE_GAP_M, HANDLE_BAR_M, RACK_HANDLE_GAP_M, RACK_WIRE_M
 from ttp_drake.task import layout
 
@@ -119,11 +120,24 @@ def place_variants(category_name: str) -> list[PlaceVariant]:
             for roll in (0.0, math.pi / 4, -math.pi / 4) for side in (1.0, -1.0)]
 
 
+def held_X_OG(category_name: str, pose_W, X_WG: RigidTransform) -> RigidTransform:
+    """The hand's TCP in the frame of the dish it lifted, pinched at X_WG on its perceived pose.
+    With the pads upright on a wall that leans outwards (a plate's rim, a bowl's wall), the
+    dish turns in the hand as it is lifted until its wall lies along the pads: by the wall's
+    lean, about the pads' horizontal axis, its centre going down (`scene.dishes`)."""
+    X_GO = X_WG.inverse() @ _X_WO(pose_W)
+    lean = wall_flare_rad(category_name)
+    if lean == 0.0 or abs(X_WG.rotation().matrix()[2, 2]) < math.cos(math.radians(2.0)):
+        return X_GO.inverse()
+    y = float(X_GO.translation()[1])  # the dish's centre lies along the closing axis
+    return (RigidTransform(RotationMatrix.MakeXRotation(math.copysign(lean, y))) @ X_GO).inverse()
+
+
 def place_pose(category_name: str, pose_W, X_WG: RigidTransform, target_W, variant: PlaceVariant
                ) -> tuple[RigidTransform, RigidTransform]:
     """(X_WG at the release, X_OG) for the dish perceived at `pose_W`, pinched at X_WG and
     placed at the candidate pose `target_W` as `variant` says."""
-    X_OG = _X_WO(pose_W).inverse() @ X_WG
+    X_OG = held_X_OG(category_name, pose_W, X_WG)
     X_WO_t = place_X_WO(category_name, pose_W, X_WG, target_W, variant.side, variant.roll_rad)
     X_place = RigidTransform(X_WO_t.rotation(), X_WO_t.translation() + [0, 0, variant.drop_m]) @ X_OG
     return X_place, X_OG
