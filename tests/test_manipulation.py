@@ -184,7 +184,8 @@ def test_a_plate_pinched_at_its_rim_is_expected_to_hang_by_its_rims_lean(cat):
     naive = (P._X_WO(pose).inverse() @ X).inverse()
     held = P.held_X_OG(cat, pose, X).inverse()
     r = float(np.linalg.norm(naive.translation()[:2]))
-    assert held.translation()[2] - naive.translation()[2] == pytest.approx(r * math.sin(wall_flare_rad(cat)), abs=3e-3)
+    drop_m = held.translation()[2] - naive.translation()[2]
+    assert drop_m == pytest.approx(r * math.sin(wall_flare_rad(cat)), abs=3e-3)
     tilt = math.acos(float(held.rotation().matrix()[:, 2] @ naive.rotation().matrix()[:, 2]))
     assert tilt == pytest.approx(wall_flare_rad(cat), abs=1e-6)
 
