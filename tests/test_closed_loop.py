@@ -56,6 +56,25 @@ def test_the_arm_loads_a_cup_and_drops_a_glass_in_the_sink():
     assert rep.where[names["cup"]] == "top", rep.where
 
 
+@pytest.mark.slow
+def test_the_arm_loads_six_dishes_into_both_racks_and_shuts_the_door():
+    """The default scene's six dishes, expert decisions on what the cameras see: three into
+    the top rack, three into the bottom one (plates on edge in the tines, bowls upright), both
+    racks pushed back in and the door shut. Asserted on the final poses, after the pushes and
+    the door."""
+    s = load_scenario()
+    pref = Preference("both-racks", "top", ("small_plate", "glass", "cup"),
+                      ("small_bowl", "big_bowl", "big_plate"))
+    parts = MakeClosedLoopDiagram(s, ExpertPolicy(), _prompt(pref))
+    sim = Simulator(parts.diagram)
+    rep = run_episode(parts, sim, max_steps=24)
+    assert rep.complete and rep.failure is None and rep.door_closed, (rep.failure, rep.steps)
+    for d in station_dishes(parts.station):
+        assert rep.where[d.name] == pref.rack_of(d.category), (d.name, rep.where)
+    placed = [st.error_m for st in rep.steps if st.ok and st.error_m is not None]
+    assert len(placed) >= 6 and float(np.median(placed)) <= 0.02, placed
+
+
 _EPISODE = """
 import json, sys
 import numpy as np
