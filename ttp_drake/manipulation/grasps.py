@@ -71,6 +71,7 @@ def pinch_poses(category_name: str, pose_W: Sequence[float]) -> list[RigidTransf
     c = np.asarray(pose_W[:3], float)
     yaw = yaw_of(pose_W)
     R_yaw = RotationMatrix.MakeZRotation(yaw)
+    along: list[RigidTransform] = []  # pinches tilted along a flared wall, tried first
     if category_name == "tray":
         # the middle of each wall, fingers across it
         out = []
@@ -92,13 +93,12 @@ def pinch_poses(category_name: str, pose_W: Sequence[float]) -> list[RigidTransf
         along = [_along_wall(category_name, c, R_yaw @ np.array([math.cos(a), math.sin(a), 0.0]), hz - 0.02)
                  for a in ANGLES]
         axis, r, z = c, min(hx, hy) - WALL_M / 2, c[2] + hz - 0.02
-        return along + [RigidTransform(hand_down(n), [*(axis + r * n)[:2], z])
-                        for n in (R_yaw @ np.array([math.cos(a), math.sin(a), 0.0]) for a in ANGLES)]
+        angles = list(ANGLES)
     else:  # plates: the rim, fingertips above the plate's base (a tilted hand's open finger
         # would reach down to the counter)
         axis, r, z = c, min(hx, hy) - WALL_M / 2 - 0.002, c[2] - hz + 0.016
         angles = list(ANGLES)
-    out = []
+    out = list(along)
     for a in angles:
         n = R_yaw @ np.array([math.cos(a), math.sin(a), 0.0])
         p = axis + r * n

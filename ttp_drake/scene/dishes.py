@@ -83,7 +83,7 @@ def dish_parts(name: str) -> list[Part]:
                  (hx - 0.004, 0.0, 0.25 * (z1 + z0) + 0.005), rgba=c, mu=DISH_MU),
         ]
     if name == "glass":
-        r_bot, r, _, _ = pinched_wall(name)
+        _, r, _, _ = pinched_wall(name)
         return ring("wall", r, r, zw, z1, t, RING_N, c, DISH_MU) + _feet(c, r - 0.008, z0) + [
             Part("base", "cylinder", (r, 0.008), (0.0, 0.0, zw + 0.004), rgba=c, mu=DISH_MU)
         ]
