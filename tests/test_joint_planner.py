@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from ttp_drake.manipulation.joint_planner import rrt_connect
+from ttp_drake.manipulation.joint_planner import rrt_connect, shortcut
 
 
 def _wall(q) -> bool:
@@ -42,3 +42,20 @@ def test_none_when_the_goal_is_walled_in():
         return all(boxed((1 - s) * np.asarray(a) + s * np.asarray(b)) for s in np.linspace(0, 1, n))
 
     assert rrt_connect(Q_A, Q_B, boxed, edge) is None
+
+
+def test_shortcut_takes_the_detours_out_of_a_path():
+    rng = np.random.default_rng(0)
+    loop = [Q_A, Q_A + 1.5, Q_B - 1.5, Q_A + 0.2, Q_B]
+    assert [list(q) for q in shortcut(loop, lambda a, b: True, rng)] == [list(Q_A), list(Q_B)]
+    # Round the block: the corners cut, the way still clear and no longer than before.
+    around = [Q_A, Q_A + [0, 0.9, 0, 0, 0, 0, 0], Q_A + [1.0, 1.5, 0, 0, 0, 0, 0],
+              Q_B + [0, 0.9, 0, 0, 0, 0, 0], Q_B]
+    cut = shortcut(around, _edge, rng)
+    assert all(_edge(a, b) for a, b in zip(cut, cut[1:]))
+    assert np.array_equal(cut[0], Q_A) and np.array_equal(cut[-1], Q_B)
+
+    def length(p):
+        return sum(float(np.linalg.norm(b - a)) for a, b in zip(p, p[1:]))
+
+    assert length(cut) < length(around) - 0.3

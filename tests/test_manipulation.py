@@ -201,3 +201,20 @@ def test_a_bowl_is_pinched_with_the_pads_along_its_wall_and_held_as_it_was():
     assert approach[:2] @ inwards > 0  # the fingertips point down the wall, towards the centre
     naive = P._X_WO(pose).inverse() @ X
     assert P.held_X_OG("small_bowl", pose, X).IsNearlyEqualTo(naive, 1e-9)
+
+
+def test_a_rack_is_pushed_in_from_anywhere_along_its_travel_with_closed_fingertips():
+    """From any slide, the push reaches the bar's pushed-in place (not past it: pressed on,
+    the fingertips slid over the bar) and the fingers never open (opened against the bar,
+    they closed round it and pulled the rack out again as the hand backed off)."""
+    from ttp_drake.manipulation.reach import Workcell
+
+    cell = Workcell()
+    m = motions.arm_model()
+    X_in, _ = P.rack_handle_poses("bottom", 0.0, pulling=False)
+    for out in (0.15, 0.30, 0.45, P.RACK_PULL_M):
+        plan = P.move_rack(cell.bind((layout.DISHWASHER.door_open_rad, 0.0, out), hand_may_touch=True,
+                                     moved="bottom_rack"), motions.panda.HOME_Q, 0.0, "bottom", out, 0.0)
+        assert all(w.width_m == 0.0 for w in plan), out
+        x_max = max(motions.tcp_pose(m, w.q).translation()[0] for w in plan)
+        assert x_max == pytest.approx(X_in.translation()[0], abs=3e-3), out

@@ -289,10 +289,6 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
             masks.append(DishMask(od.category, tuple(float(v) for v in od.pose_W[:2]), str(e)))
             continue
         moved = _dish_at(parts, ctx, perceived, a)
-        target = None
-        if a.kind == "place":
-            target = rack_target_W(a.rack, layout.candidates(a.rack, od.category)[a.candidate],
-                                   float(dw[1 if a.rack == "top" else 2]))
         was_open = (perceived.observation.door_open if a.target == "door"
                     else perceived.observation.rack_out.get(str(a.target), False))
         parts.controller.set_plan(ctrl_ctx, Plan(waypoints, name))
@@ -303,11 +299,18 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
             name = _finish_slide(parts, simulator, cell, a.target, name, settle_s)
         step = StepReport(t, str(a), name, ctx.get_time())
         # The check, from what is measured.
+        target = None
         if a.kind == "toggle":
             dw_after = np.array(d.GetOutputPort("dishwasher.state").Eval(ctx), float)
             why = _measured_toggle_ok(a, dw_after, was_open)
         else:
             after = look(t)
+            # Where the candidate is now: a rack the hand nudged while placing took its dishes
+            # with it (the rack's slide as measured after the step, not before it).
+            if a.kind == "place":
+                target = rack_target_W(
+                    a.rack, layout.candidates(a.rack, od.category)[a.candidate],
+                    float(d.GetOutputPort("dishwasher.state").Eval(ctx)[1 if a.rack == "top" else 2]))
             if _seen_near(after, od.category, od.pose_W, MASK_RADIUS_M, on_counter=True):
                 why = f"the {od.category} is still seen where it was: the grasp missed"
             elif target is not None and not _seen_near(after, od.category, target, PLACE_SEEN_M,

@@ -85,9 +85,26 @@ def rrt_connect(q_start, q_goal, clear: Callable[[np.ndarray], bool],
     return None
 
 
+def _dense(path: list[np.ndarray]) -> list[np.ndarray]:
+    out = [path[0]]
+    for a, b in zip(path, path[1:]):
+        n = max(1, int(np.ceil(np.max(np.abs(b - a)) / STEP_RAD)))
+        out += [a + (b - a) * (k / n) for k in range(1, n)] + [b]
+    return out
+
+
 def shortcut(path: list[np.ndarray], edge_clear, rng: np.random.Generator) -> list[np.ndarray]:
-    """Drop the postures between two of the path's whose straight move keeps clear."""
-    path = list(path)
+    """Drop the postures between two of the path's whose straight move keeps clear: from each
+    kept posture on to the farthest one it reaches straight (the tree's detours gone, so a
+    carried dish is not swung round the workcell), on the path cut every STEP_RAD so that its
+    corners can be cut too; then random pairs."""
+    path = _dense(path)
+    out, i = [path[0]], 0
+    while i < len(path) - 1:
+        j = next(j for j in range(len(path) - 1, i, -1) if j == i + 1 or edge_clear(path[i], path[j]))
+        out.append(path[j])
+        i = j
+    path = out
     for _ in range(SHORTCUT_TRIES):
         if len(path) <= 2:
             break

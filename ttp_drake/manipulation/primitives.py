@@ -262,6 +262,7 @@ def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str
 
 
 SLIDE_IN_M = (0.0, 0.06, 0.10)  # straight down, or down in front of the target and in along +x
+SLIDE_LIFT_M = 0.03  # above the release, where a dish slides in
 
 
 def place_approach(X_place: RigidTransform, X_GO: RigidTransform, category_name: str, above_m: float
@@ -274,10 +275,15 @@ def place_approach(X_place: RigidTransform, X_GO: RigidTransform, category_name:
     R = X_place.rotation()
     if not holding_clear(X_place, None, None, OPEN_M):
         raise CannotExecute(f"the hand would hit the dishwasher's tub opening around the {category_name}")
-    for d in SLIDE_IN_M:
-        path = [RigidTransform(R, p + [-d, 0, above_m]), RigidTransform(R, p + [-d, 0, 0]), X_place]
+    for d, lift in [(d, lift) for d in SLIDE_IN_M for lift in (SLIDE_LIFT_M, 0.0)]:
+        # In along +x a little above the release, then down: slid in at the release height,
+        # a bowl's foot caught the rack's wires and pushed the rack in.
+        path = [RigidTransform(R, p + [-d, 0, above_m]), RigidTransform(R, p + [-d, 0, lift]),
+                RigidTransform(R, p + [0, 0, lift]), X_place]
         if d == 0.0:
             path = [path[0], X_place]
+        elif lift == 0.0:
+            path = [*path[:2], X_place]
         clear = all(holding_clear(RigidTransform(R, (1 - u) * a.translation() + u * b.translation()),
                                   X_GO, category_name, 0.0)
                     for a, b in zip(path, path[1:]) for u in np.linspace(0.0, 1.0, 9))
@@ -337,56 +343,65 @@ def move_rack(model, q_start, t0_s: float, rack_name: str, out_now_m: float, out
               ) -> list[motions.Waypoint]:
     """Slide a rack from `out_now_m` to `out_goal_m` (0: pushed in) by its handle bar. Out:
     grip the bar (fingers closing across it) and pull, let go, back off. In: the closed
-    fingertips push the bar straight in, 1 cm past the goal (the joint's limit stops a rack
-    pushed fully in), then back off."""
+    fingertips push the bar straight in to the goal, not past it (pressed on against the
+    joint's limit, the fingertips slid over the bar and hooked it as they backed off, pulling
+    the rack out again), then back off."""
     pulling = out_goal_m > out_now_m
     X_grip, _ = rack_handle_poses(rack_name, out_now_m, pulling)
     R, grip = X_grip.rotation(), X_grip.translation()
     approach = R.matrix()[:, 2]
-    X_goal = RigidTransform(R, grip - [out_goal_m - out_now_m - (0.0 if pulling else 0.01), 0, 0])
+    X_goal = RigidTransform(R, grip - [out_goal_m - out_now_m, 0, 0])
     width = BAR_OPEN_M if pulling else 0.0
     # Seeded from the home posture, not from wherever the arm is: from there the whole slide
     # stays on one branch of the arm's IK (near the base, other branches run out of reach).
     # A handle close to the base (a rack already part out) leaves less room to come in from.
-    # The grip first, then the way in from its posture: one IK branch for both.
+    # The grip first, then the way in from its posture: one IK branch for both; a stroke
+    # that leaves its branch is tried from the arm's other branches at the grip.
     q_grip = _ik(model, X_grip, panda.HOME_Q, f"{rack_name} rack handle")
-    for reach_m in HANDLE_REACHES_M:
-        X_pre = RigidTransform(R, grip - reach_m * approach)
-        try:
-            qa = _ik(model, X_pre, q_grip, f"{rack_name} rack handle")
-            break
-        except CannotExecute:
-            if reach_m == HANDLE_REACHES_M[-1]:
-                raise
-    plan = [W(t0_s, np.asarray(q_start, float), width)]
-    _free_move(model, plan, qa, width, what=f"to the {rack_name} rack handle")
-    t = plan[-1].t_s
-    plan += _line(model, X_pre, X_grip, qa, t, t + 0.8, width, "to the handle")
-    t += 0.8
-    if pulling:
-        plan += [W(t + 0.5, plan[-1].q, 0.0), W(t + 0.8, plan[-1].q, 0.0)]
+
+    def build(q_grip: np.ndarray) -> list[motions.Waypoint]:
+        for reach_m in HANDLE_REACHES_M:
+            X_pre = RigidTransform(R, grip - reach_m * approach)
+            try:
+                qa = _ik(model, X_pre, q_grip, f"{rack_name} rack handle")
+                break
+            except CannotExecute:
+                if reach_m == HANDLE_REACHES_M[-1]:
+                    raise
+        plan = [W(t0_s, np.asarray(q_start, float), width)]
+        _free_move(model, plan, qa, width, what=f"to the {rack_name} rack handle")
+        t = plan[-1].t_s
+        plan += _line(model, X_pre, X_grip, qa, t, t + 0.8, width, "to the handle")
         t += 0.8
-    dur = 1.0 + 5.0 * abs(out_goal_m - out_now_m)  # slowly: a pulled bar is held by friction alone
-    plan += _line(model, X_grip, X_goal, plan[-1].q, t, t + dur, 0.0, f"sliding the {rack_name} rack")
-    t += dur
-    plan += [W(t + 0.4, plan[-1].q, BAR_OPEN_M)]
-    t += 0.4
-    # Back off until the fingertips clear the bar (2.1 cm at least); near the base, where a
-    # rack pulled out ends, the arm reaches only so far, so the shortest that works.
-    for back_m in (0.03, 0.025, 0.022):
-        X_back = RigidTransform(R, X_goal.translation() - back_m * approach)
-        try:
-            plan += _line(model, X_goal, X_back, plan[-1].q, t, t + 0.5, BAR_OPEN_M, "off the handle")
-            break
+        if pulling:
+            plan += [W(t + 0.5, plan[-1].q, 0.0), W(t + 0.8, plan[-1].q, 0.0)]
+            t += 0.8
+        dur = 1.0 + 5.0 * abs(out_goal_m - out_now_m)  # slowly: a pulled bar is held by friction alone
+        plan += _line(model, X_grip, X_goal, plan[-1].q, t, t + dur, 0.0, f"sliding the {rack_name} rack")
+        t += dur
+        # A pulled bar is let go; pushing fingertips stay closed: opened against the bar they
+        # close round it, and backing off then pulled the rack out again.
+        off = BAR_OPEN_M if pulling else 0.0
+        plan += [W(t + 0.4, plan[-1].q, off)]
+        t += 0.4
+        # Back off until the fingertips clear the bar (2.1 cm at least); near the base, where a
+        # rack pulled out ends, the arm reaches only so far, so the shortest that works.
+        for back_m in (0.03, 0.025, 0.022):
+            X_back = RigidTransform(R, X_goal.translation() - back_m * approach)
+            try:
+                plan += _line(model, X_goal, X_back, plan[-1].q, t, t + 0.5, off, "off the handle")
+                break
+            except CannotExecute:
+                if back_m == 0.022:
+                    raise
+        X_up = RigidTransform(R, X_back.translation() - 0.04 * approach + [0, 0, 0.04])
+        try:  # further away and up, where the arm reaches (a rack pulled out ends close to the base)
+            plan += _line(model, X_back, X_up, plan[-1].q, t + 0.5, t + 1.0, off, "up from the handle")
         except CannotExecute:
-            if back_m == 0.022:
-                raise
-    X_up = RigidTransform(R, X_back.translation() - 0.04 * approach + [0, 0, 0.04])
-    try:  # further away and up, where the arm reaches (a rack pulled out ends close to the base)
-        plan += _line(model, X_back, X_up, plan[-1].q, t + 0.5, t + 1.0, BAR_OPEN_M, "up from the handle")
-    except CannotExecute:
-        pass
-    return plan
+            pass
+        return plan
+
+    return _first_branch(model, X_grip, q_grip, build)
 
 
 def X_WDoor(theta_rad: float) -> RigidTransform:

@@ -87,8 +87,13 @@ class Workcell:
             for name in ("panda_link0", "panda_link1"):
                 c.SetCollisionFilteredBetween(plant.GetBodyByName(name, arm), kitchen, True)
             if hand_may_touch:  # the door and rack primitives grip handles and push faces
+                # A rack's primitive touches that rack only: the hand that hooked the other
+                # rack's handle on its way to this one dragged it out (and then the door
+                # could not shut).
+                racks = ("top_rack", "bottom_rack")
+                touched = [plant.GetBodyByName(moved, self._dw)] if moved in racks else moving
                 for h in hand_bodies:
-                    for m in moving:
+                    for m in touched:
                         c.SetCollisionFilteredBetween(h, m, True)
             if moved is not None:  # it moves with the hand: its joint in the check is stale
                 for r in robot:

@@ -24,7 +24,9 @@ TINE_SPACING_M = 0.05  # between the tines of a row
 DOOR_HANDLE_GAP_M = 0.04  # above the door's top edge: the fingers around it clear the tub's top
 RACK_HANDLE_GAP_M = {"top": HANDLE_GAP_M, "bottom": 0.09}
 DOOR_DAMPING = 2.0  # N m s / rad: the door stays where it is left
-RACK_DAMPING = 10.0  # N s / m
+# N s / m: a rack rolls in its rails against this much; at 10 a dish lowered into a rack
+# nudged it in by 5-8 cm as it was placed, and its candidates with it.
+RACK_DAMPING = 60.0
 FURNITURE_MU = 0.6
 
 _STEEL = (0.75, 0.76, 0.78, 1.0)
@@ -84,7 +86,10 @@ def rack_parts(name: str) -> list[Part]:
     dx, dy = s.inner_size_m
     w, h = RACK_WIRE_M, s.wall_height_m
     parts = [
-        _box("floor", (dx + 2 * w, dy + 2 * w, 0.01), (0, 0, -0.005), _RACK),
+        # A wire-thin floor: a tray on edge in the bottom rack (27.6 cm tall) came 4 mm short
+        # of a 1 cm slab under the top rack, was wedged under it as the rack went in, and
+        # pushed the rack back out after the hand.
+        _box("floor", (dx + 2 * w, dy + 2 * w, w), (0, 0, -w / 2), _RACK),
         _box("wall_front", (w, dy + 2 * w, h), (-dx / 2 - w / 2, 0, h / 2), _RACK),
         _box("wall_back", (w, dy + 2 * w, h), (dx / 2 + w / 2, 0, h / 2), _RACK),
         _box("wall_left", (dx, w, h), (0, dy / 2 + w / 2, h / 2), _RACK),
