@@ -185,7 +185,7 @@ def test_a_plate_pinched_at_its_rim_is_expected_to_hang_by_its_rims_lean(cat):
     held = P.held_X_OG(cat, pose, X).inverse()
     r = float(np.linalg.norm(naive.translation()[:2]))
     drop_m = held.translation()[2] - naive.translation()[2]
-    assert drop_m == pytest.approx(r * math.sin(wall_flare_rad(cat)), abs=3e-3)
+    assert drop_m == pytest.approx(r * math.sin(wall_flare_rad(cat)) + P.HELD_SLIP_M[cat], abs=3e-3)
     tilt = math.acos(float(held.rotation().matrix()[:, 2] @ naive.rotation().matrix()[:, 2]))
     assert tilt == pytest.approx(wall_flare_rad(cat), abs=1e-6)
 
@@ -218,3 +218,26 @@ def test_a_rack_is_pushed_in_from_anywhere_along_its_travel_with_closed_fingerti
         assert all(w.width_m == 0.0 for w in plan), out
         x_max = max(motions.tcp_pose(m, w.q).translation()[0] for w in plan)
         assert x_max == pytest.approx(X_in.translation()[0], abs=3e-3), out
+
+
+def test_every_primitive_plan_keeps_the_joints_within_their_speed_limits():
+    """The door's pull rides a dense arc and plates go down dense straight paths; near a
+    wrist singularity two points 2 cm apart are up to half a radian apart, which their
+    nominal timing turned into 12-14 rad/s. `plan_action` retimes every plan."""
+    from ttp_drake.manipulation.actions import plan_action
+    from ttp_drake.manipulation.reach import Workcell
+    from ttp_drake.task.state import Action
+
+    cell = Workcell()
+    home = np.array(motions.panda.HOME_Q)
+    limit = motions.PLAN_SPEED_FRACTION * np.asarray(motions.panda.V_MAX) + 1e-6
+    shut = np.zeros(3)
+    name, plan = plan_action(cell.bind(shut, hand_may_touch=True, moved="door"),
+                             Action("toggle", "door"), None, home, shut, 0.0)
+    assert name == "open door"
+    assert np.all(motions.plan_speed_rad_s(plan) <= limit), motions.plan_speed_rad_s(plan)
+    # The raw door plan is faster than that: the retiming is what keeps it within the limits.
+    raw = P.open_door(cell.bind(shut, hand_may_touch=True, moved="door"), home, 0.0)
+    assert np.any(motions.plan_speed_rad_s(raw) > limit)
+    times = [w.t_s for w in plan]
+    assert times == sorted(times) and times[-1] >= raw[-1].t_s

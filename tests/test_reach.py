@@ -23,15 +23,12 @@ def test_every_set_of_the_workcell_is_reached(tmp_path):
     assert {"counter spawn cells", "sink drop", "door handle over its pull"} <= names
     assert {f"{r} rack handle over its travel" for r in layout.RACKS} <= names
     assert sum(n.endswith("rack: big_plate") for n in names) == 2
-    # Every set at 1.0 but the two the README lists as not reached yet: small plates on edge
-    # at some candidates of each rack, and the door's closing (the single-pose IK misses the
-    # lift's last angle, which the chained plan reaches; the push's start touches the leaning
-    # door).
-    known = {"top rack: small_plate", "bottom rack: small_plate",
-             "door handle over its lift, face over its push"}
-    missed = {s["name"]: s["missed"] for s in sets if s["fraction"] < 1.0 and s["name"] not in known}
+    # Every set at 1.0: each rack candidate by the closed loop's own planner where the single
+    # poses miss it (small plates let go in the tines), the door's closing by the primitive
+    # from each angle of its swing.
+    assert "door closing over its swing" in names
+    missed = {s["name"]: s["missed"] for s in sets if s["fraction"] < 1.0}
     assert not missed, missed
-    assert all(s["fraction"] > 0.0 for s in sets), [(s["name"], s["fraction"]) for s in sets]
     assert plot.stat().st_size > 10_000
 
 

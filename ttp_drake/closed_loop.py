@@ -37,6 +37,7 @@ from ttp_drake.perception.observation import (
 )
 from ttp_drake.planning import add_planner
 from ttp_drake.scenario import Scenario
+from ttp_drake.scene import motions
 from ttp_drake.station import MakeStation, dish_poses, station_dishes
 from ttp_drake.systems.grasp_selector import GraspSelectorSystem
 from ttp_drake.systems.perception import PerceptionSystems
@@ -137,6 +138,17 @@ def where_is(p_W: np.ndarray) -> str:
     return "floor" if z < 0.1 else "elsewhere"
 
 
+class SimulationFailed(RuntimeError):
+    """The physics could not go on (a non-finite state): the episode ends, reported."""
+
+
+def _advance(simulator: Simulator, t_s: float) -> None:
+    try:
+        simulator.AdvanceTo(t_s)
+    except RuntimeError as e:
+        raise SimulationFailed(str(e).splitlines()[0]) from e
+
+
 RACK_STROKES = 3  # a slide whose grip slipped is finished by gripping the handle again
 SLIDE_TOLERANCE_M = 0.02
 
@@ -155,11 +167,11 @@ def _finish_slide(parts: ClosedLoopDiagram, simulator: Simulator, cell: Workcell
         model = cell.bind(d.GetOutputPort("dishwasher.state").Eval(ctx), hand_may_touch=True,
                           moved=f"{rack_name}_rack")
         try:
-            waypoints = P.move_rack(model, q, ctx.get_time(), rack_name, out, goal)
+            waypoints = motions.retime(P.move_rack(model, q, ctx.get_time(), rack_name, out, goal))
         except P.CannotExecute as e:  # left where it is; a placement there says if it matters
             return f"{name.split(' (')[0]} (stopped {out:.2f} m out: {e})"
         parts.controller.set_plan(parts.controller.GetMyMutableContextFromRoot(ctx), Plan(waypoints, name))
-        simulator.AdvanceTo(waypoints[-1].t_s + settle_s)
+        _advance(simulator, waypoints[-1].t_s + settle_s)
         name = f"{name.split(' (')[0]} ({stroke} strokes)"
     return name
 
@@ -292,11 +304,15 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         was_open = (perceived.observation.door_open if a.target == "door"
                     else perceived.observation.rack_out.get(str(a.target), False))
         parts.controller.set_plan(ctrl_ctx, Plan(waypoints, name))
-        simulator.AdvanceTo(waypoints[-1].t_s + settle_s)
-        if a.kind == "toggle" and not has_ground_truth(parts.station):
-            _record_toggle(parts, ctx, perceived, a)
-        elif a.kind == "toggle" and a.target in layout.RACKS:
-            name = _finish_slide(parts, simulator, cell, a.target, name, settle_s)
+        try:
+            _advance(simulator, waypoints[-1].t_s + settle_s)
+            if a.kind == "toggle" and not has_ground_truth(parts.station):
+                _record_toggle(parts, ctx, perceived, a)
+            elif a.kind == "toggle" and a.target in layout.RACKS:
+                name = _finish_slide(parts, simulator, cell, a.target, name, settle_s)
+        except SimulationFailed as e:
+            report.failure = f"step {t}: {a}: the simulation failed: {e}"
+            break
         step = StepReport(t, str(a), name, ctx.get_time())
         # The check, from what is measured.
         target = None

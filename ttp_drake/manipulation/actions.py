@@ -3,6 +3,8 @@ primitive, where the dish goes (the rack as measured, not as commanded)."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from ttp_drake.manipulation import grasps as G
@@ -35,10 +37,18 @@ def rack_target_W(rack_name: str, cand: layout.Candidate, out_m: float) -> np.nd
 def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q_now: np.ndarray,
                 dishwasher_q: np.ndarray, t0_s: float, skip_grasps: int = 0,
                 grasps: list[G.Grasp] | None = None) -> tuple[str, list[motions.Waypoint]]:
-    """The primitive (its name and joint plan) that carries out `action`; CannotExecute if none.
+    """The primitive (its name and joint plan, retimed within the joints' speed limits:
+    `motions.retime`) that carries out `action`; CannotExecute if none.
     `skip_grasps`: how many of the best grasps of this dish already missed (tried last).
     `grasps`: those the point-cloud selector found on the dish (`GraspSelectorSystem`), tried
     after the category pinches on its perceived pose."""
+    name, plan = _plan_action(model, action, perceived, q_now, dishwasher_q, t0_s, skip_grasps, grasps)
+    return name, motions.retime(plan)
+
+
+def _plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q_now: np.ndarray,
+                 dishwasher_q: np.ndarray, t0_s: float, skip_grasps: int,
+                 grasps: list[G.Grasp] | None) -> tuple[str, list[motions.Waypoint]]:
     door, top, bottom = (float(v) for v in dishwasher_q[:3])
     if action.kind == "toggle":
         if action.target == "door":
@@ -59,19 +69,38 @@ def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q
     if not cands:
         raise P.CannotExecute(f"no reachable, collision-free pinch of the {od.category} at "
                               f"{np.round(od.pose_W[:3], 3).tolist()}")
+    if action.kind == "sink":
+        return plan_sink(model, od.category, od.pose_W, q_now, t0_s, cands)
+    cand = layout.candidates(action.rack, od.category)[action.candidate]
+    target = rack_target_W(action.rack, cand, {"top": top, "bottom": bottom}[action.rack])
+    return plan_place(model, od.category, od.pose_W, target, q_now, t0_s, cands, action.rack)
+
+
+def plan_place(model: motions.ArmModel, category_name: str, pose_W, target_W, q_now, t0_s: float,
+               grasps: list[G.Grasp], rack_name: str) -> tuple[str, list[motions.Waypoint]]:
+    """The first grasp and place variant (`primitives.place_variants`) with a plan that
+    carries the dish from `pose_W` to the rack pose `target_W`; CannotExecute naming why
+    each failed."""
+    return f"{category_name} to the {rack_name} rack", _first_plan(
+        [lambda g=g, v=v: P.pick_and_place(model, q_now, t0_s, g, category_name, pose_W, target_W, v)
+         for g in grasps for v in P.place_variants(category_name)], len(grasps))
+
+
+def plan_sink(model: motions.ArmModel, category_name: str, pose_W, q_now, t0_s: float,
+              grasps: list[G.Grasp]) -> tuple[str, list[motions.Waypoint]]:
+    """The first grasp with a plan that drops the dish in the sink."""
+    return f"{category_name} to the sink", _first_plan(
+        [lambda g=g: P.pick_and_drop_in_sink(model, q_now, t0_s, g, category_name, pose_W)
+         for g in grasps], len(grasps))
+
+
+def _first_plan(builds: list[Callable[[], list[motions.Waypoint]]], n_grasps: int
+                ) -> list[motions.Waypoint]:
     why: list[str] = []
-    for g in cands:
-        for variant in P.place_variants(od.category):
-            try:
-                if action.kind == "sink":
-                    return (f"{od.category} to the sink",
-                            P.pick_and_drop_in_sink(model, q_now, t0_s, g, od.category, od.pose_W))
-                cand = layout.candidates(action.rack, od.category)[action.candidate]
-                target = rack_target_W(action.rack, cand, {"top": top, "bottom": bottom}[action.rack])
-                return (f"{od.category} to the {action.rack} rack",
-                        P.pick_and_place(model, q_now, t0_s, g, od.category, od.pose_W, target,
-                                         variant))
-            except P.CannotExecute as e:
-                if str(e) not in why:
-                    why.append(str(e))
-    raise P.CannotExecute(f"none of {len(cands)} grasps works: " + "; ".join(why))
+    for build in builds:
+        try:
+            return build()
+        except P.CannotExecute as e:
+            if str(e) not in why:
+                why.append(str(e))
+    raise P.CannotExecute(f"none of {n_grasps} grasps works: " + "; ".join(why))

@@ -97,6 +97,13 @@ def _X_WO(pose_W) -> RigidTransform:
 IN_TINES_DROP_M = 0.05
 
 
+# How far a plate may be turned in its own plane, the least first: the pinch's closing axis
+# runs through the plate's centre, and the plate's turn about it in the fingers (a degree or
+# two, as it is carried) moves the plate's lowest point across its slot by R sin(roll) per
+# radian, 9 cm at 45 degrees: 3.6 mm of a big plate's 4.5 mm play between the tines.
+IN_TINES_ROLLS_DEG = (0.0, 15.0, -15.0, 30.0, -30.0, 45.0, -45.0)
+
+
 @dataclass(frozen=True)
 class PlaceVariant:
     """One way `place_X_WO` may stand a dish in a rack: `side`, `roll_rad` (see there) and the
@@ -110,27 +117,35 @@ class PlaceVariant:
 def place_variants(category_name: str) -> list[PlaceVariant]:
     """Each way to place a dish, the plain one first. On edge, the hand ends on the dish's -y
     side (pointing +y) or its +y side; a round plate may also be turned in its own plane (the
-    pinch then not at its top but 45 degrees round the rim) and let go inside the tines:
+    pinch then not at its top but up to 45 degrees round the rim) and let go inside the tines:
     beside the arm's base only some of these are within its reach."""
     if category_name not in layout.STAND_ON_EDGE:
         return [PlaceVariant()]
     if category_name not in layout.IN_TINES:
         return [PlaceVariant(side) for side in (1.0, -1.0)]
-    return [PlaceVariant(side, roll, drop) for drop in (PLACE_DROP_M, IN_TINES_DROP_M)
-            for roll in (0.0, math.pi / 4, -math.pi / 4) for side in (1.0, -1.0)]
+    return [PlaceVariant(side, math.radians(roll), drop) for drop in (PLACE_DROP_M, IN_TINES_DROP_M)
+            for roll in IN_TINES_ROLLS_DEG for side in (1.0, -1.0)]
+
+
+# How far a plate slides down between the pads (along the approach) as it is lifted, measured
+# in physics (tests/test_station.py): with it, the plate's centre is where the placement puts
+# it to 1 mm; without it 5-10 mm off across its slot, which has 4.5 mm of play.
+HELD_SLIP_M = {"big_plate": 0.0055, "small_plate": 0.0095}
 
 
 def held_X_OG(category_name: str, pose_W, X_WG: RigidTransform) -> RigidTransform:
     """The hand's TCP in the frame of the dish it lifted, pinched at X_WG on its perceived pose.
     With the pads upright on a wall that leans outwards (a plate's rim, a bowl's wall), the
     dish turns in the hand as it is lifted until its wall lies along the pads: by the wall's
-    lean, about the pads' horizontal axis, its centre going down (`scene.dishes`)."""
+    lean, about the pads' horizontal axis, its centre going down (`scene.dishes`); a plate
+    also slides down between the pads by HELD_SLIP_M."""
     X_GO = X_WG.inverse() @ _X_WO(pose_W)
     lean = wall_flare_rad(category_name)
     if lean == 0.0 or abs(X_WG.rotation().matrix()[2, 2]) < math.cos(math.radians(2.0)):
         return X_GO.inverse()
     y = float(X_GO.translation()[1])  # the dish's centre lies along the closing axis
-    return (RigidTransform(RotationMatrix.MakeXRotation(math.copysign(lean, y))) @ X_GO).inverse()
+    slid = RigidTransform([0.0, 0.0, HELD_SLIP_M.get(category_name, 0.0)])
+    return (slid @ RigidTransform(RotationMatrix.MakeXRotation(math.copysign(lean, y))) @ X_GO).inverse()
 
 
 def place_pose(category_name: str, pose_W, X_WG: RigidTransform, target_W, variant: PlaceVariant
@@ -495,6 +510,7 @@ DOOR_RELEASE_RAD = 0.80  # the handle grip lifts the door up to here (past it th
 # out of range); the front of the hand pushes the rest
 DOOR_PUSH_Z_M = 0.45  # height of the hand's push on the door's outer face
 DOOR_PUSH_Y_M = -0.15  # on the arm's side of the middle
+DOOR_LIFTED_RAD = 0.05  # a door this close to DOOR_RELEASE_RAD (or more shut) is not lifted first
 DOOR_SHUT_PAST_M = 0.012  # the push ends this far past the shut door's face: the limit holds it
 
 
@@ -532,24 +548,28 @@ def close_door(model, q_start, t0_s: float, theta_now_rad: float = layout.DISHWA
     """Pinch the handle bar (at the open door's free end) from above and lift the door along its
     arc to DOOR_RELEASE_RAD, let go and go up over its top edge; then down in front of it and
     push its outer face shut with the front of the hand, just past shut (the hinge's limit
-    stops it), and back off. (The descent in front of the leaning door brushes it: the reach
-    audit says so; the push shuts it all the same.)"""
+    stops it), and back off. A door already at the release angle or more shut is only pushed.
+    (The descent in front of the leaning door brushes it; the push shuts it all the same.)"""
     theta0, n = float(theta_now_rad), 16
-    plan = _pinch_door_bar(model, q_start, t0_s, door_lift_pose(theta0))
-    t = plan[-1].t_s
-    q = plan[-1].q
-    plan += _ride_door(model, q, t, door_lift_pose, theta0, DOOR_RELEASE_RAD, n, "lifting the door")
-    t, q = plan[-1].t_s, plan[-1].q
-    plan.append(W(t + 0.5, q, BAR_OPEN_M))  # let go
-    t += 0.5
     X_rel = door_lift_pose(DOOR_RELEASE_RAD)
     back = X_rel.rotation().matrix()[:, 2]
-    # Off the bar and up over the door's top edge, then down in front of it.
     X_back = RigidTransform(X_rel.rotation(), X_rel.translation() - 0.04 * back)
-    plan += _line(model, X_rel, X_back, q, t, t + 0.8, BAR_OPEN_M, "off the handle")
-    t += 0.8
     X_over = RigidTransform(X_back.rotation(), X_back.translation() + [0, 0, 0.14])
-    plan += _line(model, X_back, X_over, plan[-1].q, t, t + 0.8, BAR_OPEN_M, "over the door")
+    if theta0 <= DOOR_RELEASE_RAD + DOOR_LIFTED_RAD:
+        # A door already up to the release (a try that stopped there): pushed from where it is.
+        plan = [W(t0_s, np.asarray(q_start, float), BAR_OPEN_M)]
+    else:
+        plan = _pinch_door_bar(model, q_start, t0_s, door_lift_pose(theta0))
+        t = plan[-1].t_s
+        q = plan[-1].q
+        plan += _ride_door(model, q, t, door_lift_pose, theta0, DOOR_RELEASE_RAD, n, "lifting the door")
+        t, q = plan[-1].t_s, plan[-1].q
+        plan.append(W(t + 0.5, q, BAR_OPEN_M))  # let go
+        t += 0.5
+        # Off the bar and up over the door's top edge, then down in front of it.
+        plan += _line(model, X_rel, X_back, q, t, t + 0.8, BAR_OPEN_M, "off the handle")
+        t += 0.8
+        plan += _line(model, X_back, X_over, plan[-1].q, t, t + 0.8, BAR_OPEN_M, "over the door")
     why = ""
     for flip in (False, True):
         try:

@@ -265,12 +265,30 @@ def place_paths(category_name: str, cand: layout.Candidate) -> list[list[RigidTr
     return out
 
 
+def plans_place(cell: Workcell, category_name: str, cand: layout.Candidate) -> bool:
+    """Whether the closed loop's own planner (`actions.plan_place`: every pinch and place
+    variant, chains of straight segments from other IK branches) carries a dish picked on the
+    counter onto the candidate: what the single poses of `place_paths` cannot show."""
+    from ttp_drake.manipulation.actions import plan_place
+
+    pose = counter_pose(*_PICK_XY, 0.0, category_name)
+    target = layout.dish_in_rack_pose_W(cand, True)
+    target[0] += layout.rack(cand.rack).travel_m - P.RACK_PULL_M
+    model = cell.bind(_rack_out_q(cand.rack))
+    grasps = G.select_grasps(model, category_name, pose, panda.HOME_Q, top_k=12)
+    try:
+        plan_place(model, category_name, pose, target, panda.HOME_Q, 0.0, grasps, cand.rack)
+        return True
+    except P.CannotExecute:
+        return False
+
+
 def audit_rack(cell: Workcell, rack_name: str, category_name: str, stride: int = 1) -> ReachSet:
     out = ReachSet(f"{rack_name} rack: {category_name}")
     for c in layout.candidates(rack_name, category_name)[::stride]:
         p = layout.dish_in_rack_pose_W(c, True)
         ok = any(cell.reaches(path, _rack_out_q(rack_name), width_m=0.0)
-                 for path in place_paths(category_name, c))
+                 for path in place_paths(category_name, c)) or plans_place(cell, category_name, c)
         out.labels.append(f"candidate {c.index}")
         out.points_W.append(tuple(float(v) for v in p[:3]))
         out.reached.append(ok)
@@ -306,20 +324,19 @@ def audit_door(cell: Workcell, steps: int) -> ReachSet:
 
 
 def audit_door_closing(cell: Workcell, steps: int) -> ReachSet:
-    """The handle pinched from above over the lift (open to DOOR_RELEASE_RAD), then the hand's
-    push on the outer face (from the release to shut)."""
-    out = ReachSet("door handle over its lift, face over its push")
+    """The closing primitive (`primitives.close_door`: the handle pinched from above and lifted,
+    let go, the outer face pushed shut) planned from each angle between open and its release,
+    as the closed loop plans it from the door's measured angle."""
+    out = ReachSet("door closing over its swing")
     for theta in np.linspace(layout.DISHWASHER.door_open_rad, P.DOOR_RELEASE_RAD, steps):
-        X = P.door_lift_pose(float(theta))
-        out.labels.append(f"lift at {math.degrees(theta):.0f} deg")
-        out.points_W.append(tuple(float(v) for v in X.translation()))
-        out.reached.append(cell.reaches([X], (float(theta), 0.0, 0.0), width_m=P.BAR_OPEN_M,
-                                        hand_may_touch=True))
-    for label, i, theta in (("push start", 1, P.DOOR_RELEASE_RAD), ("push end", 2, 0.0)):
-        ok = any(cell.reaches([P.door_push_path(flip)[i]], (theta, 0.0, 0.0), width_m=0.0,
-                              hand_may_touch=True) for flip in (False, True))
-        out.labels.append(label)
-        out.points_W.append(tuple(float(v) for v in P.door_push_path()[i].translation()))
+        model = cell.bind((float(theta), 0.0, 0.0), hand_may_touch=True, moved="door")
+        try:
+            P.close_door(model, panda.HOME_Q, 0.0, float(theta))
+            ok = True
+        except P.CannotExecute:
+            ok = False
+        out.labels.append(f"closing from {math.degrees(theta):.0f} deg")
+        out.points_W.append(tuple(float(v) for v in P.door_lift_pose(float(theta)).translation()))
         out.reached.append(ok)
     return out
 

@@ -10,7 +10,7 @@ the physics tests script the arm with them directly.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
@@ -196,6 +196,34 @@ def interpolate(waypoints: list[Waypoint], t: float) -> tuple[np.ndarray, float]
                 s = 3 * s**2 - 2 * s**3  # smooth start and stop
             return a.q + s * (b.q - a.q), a.width_m + s * (b.width_m - a.width_m)
     return waypoints[-1].q, waypoints[-1].width_m
+
+
+PLAN_SPEED_FRACTION = 0.6  # of each joint's velocity limit (panda.V_MAX) that a plan may reach
+
+
+def retime(waypoints: list[Waypoint], fraction: float = PLAN_SPEED_FRACTION) -> list[Waypoint]:
+    """The plan with each segment stretched (and everything after it shifted) where its
+    joints would move faster than `fraction` of their limits: a dense straight path near a
+    wrist singularity turns joints by up to MAX_PATH_STEP_RAD between points 2 cm apart, at
+    12-14 rad/s on its nominal timing, and the arm thrown that fast flung a plate off the
+    rack."""
+    v = fraction * np.asarray(panda.V_MAX)
+    out, shift = [waypoints[0]], 0.0
+    for a, b in zip(waypoints, waypoints[1:]):
+        peak = 1.5 if b.smooth else 1.0  # a smoothstep's peak speed over its mean
+        need = peak * float(np.max(np.abs(np.asarray(b.q) - np.asarray(a.q)) / v))
+        shift += max(0.0, need - (b.t_s - a.t_s))
+        out.append(replace(b, t_s=b.t_s + shift))
+    return out
+
+
+def plan_speed_rad_s(waypoints: list[Waypoint]) -> np.ndarray:
+    """Each joint's highest speed over a plan (its segments' peaks)."""
+    top = np.zeros(len(waypoints[0].q))
+    for a, b in zip(waypoints, waypoints[1:]):
+        dt = max(b.t_s - a.t_s, 1e-9)
+        top = np.maximum(top, (1.5 if b.smooth else 1.0) * np.abs(np.asarray(b.q) - np.asarray(a.q)) / dt)
+    return top
 
 
 def run_waypoints(simulator, station, waypoints: list[Waypoint], dt_s: float = 0.01,
