@@ -20,7 +20,7 @@ default:
   panda:
     q0: [0.0, -0.785398, 0.0, -2.356194, 0.0, 1.570796, 0.785398]
     hand_width0_m: 0.08
-    hand_force_N: 40.0
+    hand_force_N: 70.0
   plant:
     time_step: 0.004
     contact_model: point

@@ -88,3 +88,20 @@ def test_real2sim_map_moves_counter_dishes():
     p = obs_mod.observation_from_detections([det("cup", [0.1, 0.6, 0.5, 1, 0, 0, 0], "counter")], dw, maps)
     assert np.allclose(p.observation.dishes[0].pose_W[:3], [0.15, 0.58, 0.5])
     assert math.isclose(p.observation.dishes[0].pose_W[3], 1.0)
+
+
+@pytest.mark.parametrize("rack", layout.RACKS)
+def test_a_dish_in_a_rack_short_of_its_travel_is_seen_on_the_candidate_it_stands_on(rack):
+    """A placement nudges a pulled-out rack in a few centimetres and the rack carries its
+    dishes with it: each is matched to its candidate in the rack's frame, from the measured
+    slide, not to the candidate a row behind it."""
+    travel = layout.rack(rack).travel_m
+    for cat in ("big_bowl", "cup", "big_plate"):
+        c = layout.candidates(rack, cat)[0]
+        for short_m in (0.0, 0.06, 0.10):
+            p = layout.dish_in_rack_pose_W(c, True)
+            p[0] += short_m  # the rack (and the dish on it) that much further in
+            q = [layout.DISHWASHER.door_open_rad, 0.0, 0.0]
+            q[1 if rack == "top" else 2] = travel - short_m
+            seen = obs_mod.observation_from_detections([det(cat, p, rack)], obs_mod.dishwasher_state(q))
+            assert seen.candidates == {0: c.index}, (cat, short_m)

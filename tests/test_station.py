@@ -548,3 +548,54 @@ def test_on_edge_dishes_stand_at_their_rack_candidates(rack):
         else:  # settles onto the rim's flats, leans onto the tines 4.5 mm away
             assert moved < 0.015 and lean < 8.0, (n, moved, lean)
             assert X1[n].rotation().matrix()[2, 1] > np.cos(np.radians(8)), f"{n} is not on edge"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("cat", ["small_plate", "big_plate"])
+def test_a_plate_goes_into_its_slot_between_the_tines(cat):
+    """A plate picked and carried over the bottom rack by the closed loop's own primitive
+    arrives over its slot where the placement expects it across the slot (its held pose,
+    `primitives.held_X_OG`: turned by its rim's lean and slid down between the pads, to 2 mm;
+    the slot has 4.5 mm of play), goes down between the tines and stands there, leaning on
+    them."""
+    from ttp_drake.manipulation import grasps as G
+    from ttp_drake.manipulation import primitives as P
+    from ttp_drake.manipulation.actions import rack_target_W
+    from ttp_drake.manipulation.reach import Workcell
+
+    hz = category(cat).half_extents_m[2]
+    pose = np.array([0.58, -1.06, layout.COUNTER_TOP_Z_M + hz, 1.0, 0.0, 0.0, 0.0])
+    out = P.RACK_PULL_M
+    s = Scenario(dishes=[_spawn(cat, pose[:3])],
+                 dishwasher=DishwasherInit(door_rad=layout.DISHWASHER.door_open_rad, bottom_rack_m=out))
+    station, sim, ctx = _sim(s)
+    name = station_dishes(station)[0].name
+    model = Workcell().bind((layout.DISHWASHER.door_open_rad, 0.0, out))
+    q0 = np.array(s.panda.q0)
+    target = rack_target_W("bottom", layout.candidates("bottom", cat)[1], out)
+    g = G.select_grasps(model, cat, pose, q0)[0]
+    for v in P.place_variants(cat):
+        try:
+            plan = P.pick_and_place(model, q0, 0.0, g, cat, pose, target, v)
+            break
+        except P.CannotExecute:
+            continue
+    X_place, X_OG = P.place_pose(cat, pose, g.X_WG, target, v)
+    above = P.place_approach(X_place, X_OG.inverse(), cat, P.PLACE_ABOVE_M)[0]
+    m = motions.arm_model()
+    gaps = [float(np.linalg.norm(motions.tcp_pose(m, w.q).translation() - above.translation())) for w in plan]
+    k = int(np.argmin(gaps))
+    assert gaps[k] < 3e-3
+    motions.run_waypoints(sim, station, plan[:k + 1])
+    plant = station_plant(station)
+    X_WT = plant.GetFrameByName("panda_hand_tcp").CalcPoseInWorld(plant.GetMyContextFromRoot(ctx))
+    X_GO = X_WT.inverse() @ dish_poses(station, ctx)[name]
+    # Along the hand's approach the plate goes across its slot.
+    assert abs(X_GO.translation()[2] - X_OG.inverse().translation()[2]) < 0.002
+    motions.run_waypoints(sim, station, plan[k:] + [W(plan[-1].t_s + 1.0, plan[-1].q, P.OPEN_M)])
+    X = dish_poses(station, ctx)[name]
+    # In its slot (across it, to within the plate's lean on the tines); it may roll along it.
+    off = X.translation() - target[:3]
+    assert abs(off[1]) < 0.015 and abs(off[0]) < 0.05, off
+    face = X.rotation().matrix()[:, 2]
+    assert abs(face[1]) > np.cos(np.radians(20)), f"not standing in its slot: face normal {face}"

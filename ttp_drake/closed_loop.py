@@ -321,16 +321,16 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
             why = _measured_toggle_ok(a, dw_after, was_open)
         else:
             after = look(t)
-            # Where the candidate is now: a rack the hand nudged while placing took its dishes
-            # with it (the rack's slide as measured after the step, not before it).
             if a.kind == "place":
-                target = rack_target_W(
-                    a.rack, layout.candidates(a.rack, od.category)[a.candidate],
-                    float(d.GetOutputPort("dishwasher.state").Eval(ctx)[1 if a.rack == "top" else 2]))
+                cand = layout.candidates(a.rack, od.category)[a.candidate]
+                # For the report: where the candidate is now (a rack the hand nudged while
+                # placing took its dishes with it), from the slide measured after the step.
+                out_m = float(d.GetOutputPort("dishwasher.state").Eval(ctx)[1 if a.rack == "top" else 2])
+                target = rack_target_W(a.rack, cand, out_m)
             if _seen_near(after, od.category, od.pose_W, MASK_RADIUS_M, on_counter=True):
                 why = f"the {od.category} is still seen where it was: the grasp missed"
-            elif target is not None and not _seen_near(after, od.category, target, PLACE_SEEN_M,
-                                                       on_counter=False):
+            elif target is not None and not _seen_near(  # rack dishes: seen at their candidate
+                    after, od.category, layout.dish_in_rack_pose_W(cand, True), PLACE_SEEN_M, False):
                 why = f"the {od.category} is not seen at its place in the {a.rack} rack"
             else:
                 why = ""

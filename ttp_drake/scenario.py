@@ -74,7 +74,7 @@ class DishwasherInit:
 class PandaSettings:
     q0: list[float] = field(default_factory=lambda: list(panda.HOME_Q))
     hand_width0_m: float = 0.08
-    hand_force_N: float = 40.0  # squeeze limit of each finger (the real hand: up to 70 N)
+    hand_force_N: float = 70.0  # squeeze limit of each finger: the real hand's continuous force
     kp: list[float] = field(default_factory=lambda: [2000.0, 2000.0, 2000.0, 2000.0, 1000.0, 1000.0, 500.0])
     kd: list[float] = field(default_factory=lambda: [120.0, 120.0, 100.0, 100.0, 40.0, 30.0, 15.0])
 

@@ -127,10 +127,11 @@ def place_variants(category_name: str) -> list[PlaceVariant]:
             for roll in IN_TINES_ROLLS_DEG for side in (1.0, -1.0)]
 
 
-# How far a plate slides down between the pads (along the approach) as it is lifted, measured
-# in physics (tests/test_station.py): with it, the plate's centre is where the placement puts
-# it to 1 mm; without it 5-10 mm off across its slot, which has 4.5 mm of play.
-HELD_SLIP_M = {"big_plate": 0.0055, "small_plate": 0.0095}
+# How far a plate slides down between the pads (along the approach) as it is lifted and
+# carried, measured in physics (tests/test_station.py): with it, the plate arrives over its
+# slot within 2 mm of where the placement puts it; without it 5-10 mm off across the slot,
+# which has 4.5 mm of play.
+HELD_SLIP_M = {"big_plate": 0.0055, "small_plate": 0.008}
 
 
 def held_X_OG(category_name: str, pose_W, X_WG: RigidTransform) -> RigidTransform:

@@ -31,6 +31,7 @@ from ttp_drake.task.tokens import Observation, ObservedDish, Tokens, pick_tokens
 class DishwasherState:
     door_open: bool
     rack_out: dict
+    rack_out_m: dict = field(default_factory=dict)  # each rack's measured slide, m
 
 
 def dishwasher_state(q: np.ndarray) -> DishwasherState:
@@ -43,6 +44,7 @@ def dishwasher_state(q: np.ndarray) -> DishwasherState:
         door_open=bool(q[0] > 0.5 * layout.DISHWASHER.door_open_rad),
         rack_out={"top": bool(q[1] > 0.5 * layout.rack("top").travel_m),
                   "bottom": bool(q[2] > 0.5 * layout.rack("bottom").travel_m)},
+        rack_out_m={"top": float(q[1]), "bottom": float(q[2])},
     )
 
 
@@ -84,7 +86,13 @@ def observation_from_detections(detections: list[Detection], dishwasher: Dishwas
             if not dishwasher.rack_out[d.area]:
                 left.append((d, f"in the {d.area} rack, which is pushed in"))
                 continue
-            c = nearest_candidate(d.area, d.category, pose)
+            # Candidates are where they are with the rack fully out; a rack short of that (a
+            # placement nudged it in) carries its dishes with it, so the match is in the rack's
+            # frame: it had snapped them to the candidate a row behind.
+            travel = layout.rack(d.area).travel_m
+            in_rack = np.asarray(pose, float).copy()
+            in_rack[0] -= travel - dishwasher.rack_out_m.get(d.area, travel)
+            c = nearest_candidate(d.area, d.category, in_rack)
             pose = layout.dish_in_rack_pose_W(c, True)
             cands[i] = c.index
         dishes.append(ObservedDish(i, d.category, pose, d.area == "counter"))

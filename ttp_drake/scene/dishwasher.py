@@ -101,16 +101,13 @@ def rack_parts(name: str) -> list[Part]:
 
 def tine_parts(name: str) -> list[Part]:
     """Rows of upright tines along the rack's depth (x), at `layout.tine_rows_y`: a plate
-    standing in a slot between two rows leans a few degrees onto one of them. Each tine is a
-    wire with a rounded tip (a capsule `layout.TINE_WIDTH_M` across): a plate's rim that comes
-    down on a tip slides off it into a slot, where on a flat-topped post it stayed standing
-    on the tips (a plate 3 degrees off upright already lands on one)."""
+    standing in a slot between two rows leans a few degrees onto one of them."""
     zone = layout.tine_zone(name)
-    r, h = layout.TINE_WIDTH_M / 2, layout.TINE_HEIGHT_M
+    w, h = layout.TINE_WIDTH_M, layout.TINE_HEIGHT_M
     n = int(round((zone.x_max - zone.x_min) / TINE_SPACING_M))
     xs = [zone.x_min + (i + 0.5) * (zone.x_max - zone.x_min) / n for i in range(n)]
-    return [Part(f"tine_{k}_{i}", "capsule", (r, h - 2 * r), (x, y, h / 2), rgba=_RACK, mu=FURNITURE_MU)
-            for k, y in enumerate(layout.tine_rows_y(name)) for i, x in enumerate(xs)]
+    return [_box(f"tine_{r}_{i}", (w, w, h), (x, y, h / 2), _RACK)
+            for r, y in enumerate(layout.tine_rows_y(name)) for i, x in enumerate(xs)]
 
 
 def dishwasher_sdf() -> str:

@@ -187,11 +187,10 @@ def upright_zone(rack_name: str) -> Box2:
 
 def tine_rows_y(rack_name: str) -> tuple[float, ...]:
     """Rack-frame y of the rows of tines: the zone's inner edge, between slots, and along the
-    side wall (which is lower than a plate's lean), rising out of it: inside it, the last
-    slot was 2.5 mm narrower than the others and off its centre."""
+    side wall (which is lower than a plate's lean)."""
     z = tine_zone(rack_name)
     rows = [z.y_min + k * TINE_PITCH_M for k in range(TINE_SLOTS)]
-    return (*rows, z.y_max + TINE_WIDTH_M / 2)
+    return (*rows, z.y_max - TINE_WIDTH_M / 2)
 
 
 def tine_slots_y(rack_name: str) -> tuple[float, ...]:
