@@ -117,3 +117,26 @@ def test_the_same_episode_ends_the_same_in_two_processes():
     assert a["steps"] == b["steps"] and len(a["steps"]) == 4, (a["steps"], b["steps"])
     for name, p in a["poses"].items():
         assert np.linalg.norm(np.subtract(p, b["poses"][name])) < 1e-3, name
+
+
+def test_a_dish_pushed_a_little_by_each_missed_pinch_is_still_the_same_dish():
+    """The failed tries of a dish are counted across decisions although perception renumbers
+    the dishes and each missed pinch pushes it a centimetre: the bound on retries holds."""
+    from ttp_drake.closed_loop import Tries
+    from ttp_drake.perception.observation import Perceived
+    from ttp_drake.task.state import Action
+    from ttp_drake.task.tokens import Observation, ObservedDish
+
+    tries = Tries()
+    for i in range(5):
+        glass = ObservedDish(7 - i, "glass", np.array([0.30 + 0.012 * i, -0.80, 0.52, 1, 0, 0, 0]), True)
+        cup = ObservedDish(i, "cup", np.array([0.30 + 0.012 * i, -0.84, 0.50, 1, 0, 0, 0]), True)
+        seen = Perceived(Observation([cup, glass], True, {"top": True, "bottom": False}), [])
+        k = tries.key(seen, Action("place", glass.ref, "top", 0))
+        tries[k] = tries.get(k, 0) + 1
+    assert list(tries.values()) == [5]
+    # Another glass farther away is another dish; the door is its own entry.
+    other = ObservedDish(9, "glass", np.array([0.60, -1.0, 0.52, 1, 0, 0, 0]), True)
+    seen = Perceived(Observation([other], True, {"top": True, "bottom": False}), [])
+    assert tries.get(tries.key(seen, Action("place", 9, "top", 0)), 0) == 0
+    assert tries.key(seen, Action("toggle", "door")) == ("toggle", "door")

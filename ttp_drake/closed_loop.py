@@ -181,12 +181,26 @@ def has_ground_truth(station) -> bool:
     return station.HasSubsystemNamed("plant")
 
 
-def _dish_key(perceived: Perceived, a: Action) -> tuple:
-    """A perceived dish across decisions (perception renumbers them): category and place."""
-    if a.kind == "toggle":
-        return ()
-    od = next(o for o in perceived.observation.dishes if o.ref == int(a.target))
-    return (od.category, *np.round(np.asarray(od.pose_W[:2]) / 0.02).astype(int).tolist())
+SAME_DISH_M = 0.05  # a dish of the same category seen this close to where one was tried is that one
+
+
+class Tries(dict):
+    """Failed tries per door, rack or perceived dish, across decisions (perception renumbers
+    dishes): a dish is keyed by its category and where it was last tried, and a dish of that
+    category seen within SAME_DISH_M of it is the same one, its place updated (a missed pinch
+    pushes a glass a centimetre or so each time; keyed by a 2 cm cell, it was tried 31 times)."""
+
+    def key(self, perceived: Perceived, a: Action) -> tuple:
+        if a.kind == "toggle":
+            return (a.kind, str(a.target))
+        od = next(o for o in perceived.observation.dishes if o.ref == int(a.target))
+        xy = np.asarray(od.pose_W[:2], float)
+        for k in list(self):
+            if k[0] == od.category and float(np.hypot(k[1] - xy[0], k[2] - xy[1])) <= SAME_DISH_M:
+                n = self.pop(k)
+                self[(od.category, float(xy[0]), float(xy[1]))] = n
+                return (od.category, float(xy[0]), float(xy[1]))
+        return (od.category, float(xy[0]), float(xy[1]))
 
 
 def _record_toggle(parts: ClosedLoopDiagram, ctx, perceived: Perceived, a: Action) -> None:
@@ -253,7 +267,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
     ctrl_ctx = parts.controller.GetMyMutableContextFromRoot(ctx)
     cell = parts.workcell
     report = EpisodeReport()
-    attempts: dict[tuple, int] = {}  # perceived dish or toggle -> failed tries so far
+    attempts = Tries()  # perceived dish or toggle -> failed tries so far
     masks: list[DishMask] = []
     wall0 = time.monotonic()
     d.GetInputPort("masked_dishes").FixValue(ctx, masks)
@@ -279,7 +293,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         except InfeasibleAction as e:
             report.failure = f"step {t}: {a}: infeasible in the perceived state: {e}"
             break
-        key = _dish_key(perceived, a) or (a.kind, str(a.target))
+        key = attempts.key(perceived, a)
         od = None if a.kind == "toggle" else next(
             o for o in perceived.observation.dishes if o.ref == int(a.target))
         q = d.GetOutputPort("panda.position_measured").Eval(ctx)
