@@ -17,6 +17,7 @@ hardware station, which has none, reports the steps only).
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -194,13 +195,13 @@ class Tries(dict):
         if a.kind == "toggle":
             return (a.kind, str(a.target))
         od = next(o for o in perceived.observation.dishes if o.ref == int(a.target))
-        xy = np.asarray(od.pose_W[:2], float)
-        for k in list(self):
-            if k[0] == od.category and float(np.hypot(k[1] - xy[0], k[2] - xy[1])) <= SAME_DISH_M:
-                n = self.pop(k)
-                self[(od.category, float(xy[0]), float(xy[1]))] = n
-                return (od.category, float(xy[0]), float(xy[1]))
-        return (od.category, float(xy[0]), float(xy[1]))
+        x, y = (float(v) for v in od.pose_W[:2])
+        here = (od.category, x, y)
+        same = next((k for k in self if k[0] == od.category
+                     and math.hypot(k[1] - x, k[2] - y) <= SAME_DISH_M), None)
+        if same is not None:
+            self[here] = self.pop(same)
+        return here
 
 
 def _record_toggle(parts: ClosedLoopDiagram, ctx, perceived: Perceived, a: Action) -> None:
