@@ -599,3 +599,45 @@ def test_a_plate_goes_into_its_slot_between_the_tines(cat):
     assert abs(off[1]) < 0.015 and abs(off[0]) < 0.05, off
     face = X.rotation().matrix()[:, 2]
     assert abs(face[1]) > np.cos(np.radians(20)), f"not standing in its slot: face normal {face}"
+
+
+@pytest.mark.slow
+def test_two_trays_set_down_side_by_side_stand_where_the_expert_puts_them():
+    """Two trays picked from the counter and set on edge by the closed loop's own planner at
+    the bottom rack's first two free candidates (the second 5 mm beside the first): both stand
+    within 1 cm of their candidate (let go 1 cm up, a tray slid 10-14 mm as it landed, into
+    its neighbour's place)."""
+    from ttp_drake.manipulation import grasps as G
+    from ttp_drake.manipulation import primitives as P
+    from ttp_drake.manipulation.actions import plan_place, rack_target_W
+    from ttp_drake.manipulation.reach import Workcell
+    from ttp_drake.task.state import Action, Dish, State
+
+    cat, out = "tray", P.RACK_PULL_M
+    hz = category(cat).half_extents_m[2]
+    spawns = [(0.58, -1.06), (0.30, -0.98)]
+    s = Scenario(dishes=[_spawn(cat, (x, y, layout.COUNTER_TOP_Z_M + hz)) for x, y in spawns],
+                 dishwasher=DishwasherInit(door_rad=layout.DISHWASHER.door_open_rad, bottom_rack_m=out))
+    station, sim, ctx = _sim(s)
+    sim.AdvanceTo(1.0)
+    model = Workcell().bind((layout.DISHWASHER.door_open_rad, 0.0, out))
+    state = State(dishes=[Dish(0, cat), Dish(1, cat)], door_open=True,
+                  rack_out={"top": False, "bottom": True})
+    q, t = np.array(s.panda.q0), 1.0
+    placed = []
+    for i, d in enumerate(station_dishes(station)):
+        X = dish_poses(station, ctx)[d.name]
+        pose = np.r_[X.translation(), X.rotation().ToQuaternion().wxyz()]
+        cand = state.remaining_candidates("bottom", cat)[0]
+        state.apply(Action("place", i, "bottom", cand.index))
+        grasps = G.select_grasps(model, cat, pose, q, top_k=12)
+        _, plan = plan_place(model, cat, pose, rack_target_W("bottom", cand, out), q, t, grasps, "bottom")
+        plan = motions.retime(plan)
+        motions.run_waypoints(sim, station, plan + [W(plan[-1].t_s + 1.0, plan[-1].q, P.OPEN_M)])
+        q, t = plan[-1].q, plan[-1].t_s + 1.0
+        placed.append((d.name, cand))
+    for name, cand in placed:
+        X = dish_poses(station, ctx)[name]
+        off = X.translation() - rack_target_W("bottom", cand, out)[:3]
+        assert abs(off[1]) < 0.01 and abs(off[0]) < 0.03 and abs(off[2]) < 0.005, (name, off)
+        assert abs(X.rotation().matrix()[1, 2]) > np.cos(np.radians(3)), f"{name} is not on edge"

@@ -78,3 +78,31 @@ def test_a_rack_packs_a_realistic_number_of_one_category(cat, count):
         s.apply(Action("place", placed, "top", free[0].index))
         placed += 1
     assert placed == count
+
+
+@pytest.mark.parametrize("rack", layout.RACKS)
+def test_tine_slots_are_one_pitch_wide_the_last_against_the_side_wall(rack):
+    rows = np.array(layout.tine_rows_y(rack))
+    assert np.allclose(np.diff(rows), layout.TINE_PITCH_M)
+    assert rows[-1] + layout.TINE_WIDTH_M / 2 == pytest.approx(layout.rack(rack).inner_size_m[1] / 2)
+    slots = np.array(layout.tine_slots_y(rack))
+    assert np.allclose(slots, rows[:-1] + layout.TINE_PITCH_M / 2)
+
+
+@pytest.mark.parametrize("cat", layout.IN_TINES)
+def test_the_expert_fills_tine_slots_so_the_hands_side_of_each_plate_is_free(cat):
+    # The hand takes a plate from the slot on its -y side (the arm's): that slot must be empty
+    # where the plate stands when it is placed, so the slots fill from +y.
+    from ttp_drake.task.state import Action, Dish, State
+
+    s = State(dishes=[Dish(i, cat) for i in range(12)], door_open=True,
+              rack_out={"top": False, "bottom": True})
+    placed: list[layout.Candidate] = []
+    while free := s.remaining_candidates("bottom", cat):
+        c = free[0]
+        hand_side = layout.Box2(c.footprint.x_min, c.footprint.x_max,
+                                c.xy_m[1] - layout.TINE_PITCH_M - 0.01, c.footprint.y_min)
+        assert not any(layout.overlaps(hand_side, p.footprint, 0.0) for p in placed), (c, placed)
+        s.apply(Action("place", len(placed), "bottom", c.index))
+        placed.append(c)
+    assert len(placed) == {"big_plate": 4, "small_plate": 8}[cat]

@@ -7,7 +7,7 @@
 # every variant tried (slots or not, learned or Fourier timestep, 64 or 128 wide) plateaued
 # at ~0.80-0.84 validation category accuracy, using the prompt only for rack membership,
 # not for the order. The paper's SGD recipe (the default of `ttp-drake train`) learned too
-# slowly on CPU; this uses AdamW. A fixed 1000 updates (not a time limit), so the run is the
+# slowly on CPU; this uses AdamW. A fixed 2000 updates (not a time limit), so the run is the
 # same however busy the machine. Prompts of many styles (the data's dynamic and person
 # sessions) and, for half of them, the counter dishes moved by up to 1.5 m (prompt_shift_m):
 # the same demonstration recorded in another kitchen's frame, as the authors' sessions are.
@@ -33,7 +33,7 @@ train:
   lr_decay_every: 10
   batch_pairs: 32
   decisions_per_pair: 4
-  max_updates: 1000
+  max_updates: 2000
   max_minutes: 0
   val_every: 250
   val_pairs: 200

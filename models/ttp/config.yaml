@@ -37,7 +37,7 @@ train:
   pick_target: category
   prompt_shift_m: 1.5
   prompt_shift_fraction: 0.5
-  max_updates: 1000
+  max_updates: 2000
   max_minutes: 0.0
   val_every: 250
   val_pairs: 200

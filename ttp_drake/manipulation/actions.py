@@ -43,7 +43,15 @@ def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q
     `grasps`: those the point-cloud selector found on the dish (`GraspSelectorSystem`), tried
     after the category pinches on its perceived pose."""
     name, plan = _plan_action(model, action, perceived, q_now, dishwasher_q, t0_s, skip_grasps, grasps)
-    return name, motions.retime(plan)
+    return name, motions.retime(plan, _speed_fraction(action, perceived))
+
+
+def _speed_fraction(action: Action, perceived: Perceived) -> float:
+    """Of the joints' speed limits: a dish is carried slower where it twists in the pads."""
+    if action.kind != "place":
+        return motions.PLAN_SPEED_FRACTION
+    od = next(o for o in perceived.observation.dishes if o.ref == int(action.target))
+    return P.CARRY_SPEED_FRACTION.get(od.category, motions.PLAN_SPEED_FRACTION)
 
 
 def _plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q_now: np.ndarray,

@@ -32,6 +32,10 @@ BAR_OPEN_M = 0.03  # the hand's opening around a 12 mm handle bar
 # the tines, a rack's highest part.
 PLACE_ABOVE_M = layout.TINE_HEIGHT_M + 0.04
 PLACE_DROP_M = 0.01  # a placed dish is let go this far above its resting height
+# A tray on edge lands on its wall's edge, 6.6 cm across: let go 1 cm up it slid 10-14 mm
+# across its row as it landed (measured in physics, into a neighbour 5 mm away); from 3 mm,
+# 3-5 mm.
+ON_EDGE_DROP_M = 0.003
 # A rack is pulled out all but 5 mm of its travel: the back of the top rack is under the tub's
 # top edge until the rack is fully out.
 RACK_PULL_M = layout.rack("top").travel_m - 0.005
@@ -122,7 +126,7 @@ def place_variants(category_name: str) -> list[PlaceVariant]:
     if category_name not in layout.STAND_ON_EDGE:
         return [PlaceVariant()]
     if category_name not in layout.IN_TINES:
-        return [PlaceVariant(side) for side in (1.0, -1.0)]
+        return [PlaceVariant(side, drop_m=ON_EDGE_DROP_M) for side in (1.0, -1.0)]
     return [PlaceVariant(side, math.radians(roll), drop) for drop in (PLACE_DROP_M, IN_TINES_DROP_M)
             for roll in IN_TINES_ROLLS_DEG for side in (1.0, -1.0)]
 
@@ -132,6 +136,14 @@ def place_variants(category_name: str) -> list[PlaceVariant]:
 # slot within 2 mm of where the placement puts it; without it 5-10 mm off across the slot,
 # which has 4.5 mm of play.
 HELD_SLIP_M = {"big_plate": 0.0055, "small_plate": 0.008}
+# Plates are carried at this fraction of the joints' speed limits (`motions.retime`), not
+# motions.PLAN_SPEED_FRACTION: the pads hold a plate's rim on a short line along the closing
+# axis, and little resists a twist about it. Measured in physics, a big plate turned on edge
+# and carried to the top rack twisted 5.7-6.7 degrees about that axis at 0.6 of the limits,
+# 1.4-1.7 at 0.2-0.3; a slot leaves a plate 2 degrees of twist at the height of the tines
+# (4.5 mm of play each side over the plate's 22 cm chord there), more and it comes down on
+# their tops.
+CARRY_SPEED_FRACTION = {"big_plate": 0.3, "small_plate": 0.3}
 
 
 def held_X_OG(category_name: str, pose_W, X_WG: RigidTransform) -> RigidTransform:

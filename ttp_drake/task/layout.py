@@ -173,9 +173,16 @@ def _grid(lo: float, hi: float, half: float) -> list[float]:
 
 
 def tine_zone(rack_name: str) -> Box2:
-    """The plates' part of a rack's floor, in the rack frame: its +y side, TINE_SLOTS slots wide."""
+    """The plates' part of a rack's floor, in the rack frame: its +y side, from the first row of
+    tines to the side wall, TINE_SLOTS slots wide."""
     dx, dy = rack(rack_name).inner_size_m
-    return Box2(-dx / 2, dx / 2, dy / 2 - TINE_SLOTS * TINE_PITCH_M, dy / 2)
+    return Box2(-dx / 2, dx / 2, _wall_row_y(rack_name) - TINE_SLOTS * TINE_PITCH_M, dy / 2)
+
+
+def _wall_row_y(rack_name: str) -> float:
+    # The last row stands against the side wall, so every slot is one pitch wide (with the row
+    # a pitch from the wall's inner face, the last slot was 2.5 mm narrower and off centre).
+    return rack(rack_name).inner_size_m[1] / 2 - TINE_WIDTH_M / 2
 
 
 def upright_zone(rack_name: str) -> Box2:
@@ -186,16 +193,15 @@ def upright_zone(rack_name: str) -> Box2:
 
 
 def tine_rows_y(rack_name: str) -> tuple[float, ...]:
-    """Rack-frame y of the rows of tines: the zone's inner edge, between slots, and along the
-    side wall (which is lower than a plate's lean)."""
-    z = tine_zone(rack_name)
-    rows = [z.y_min + k * TINE_PITCH_M for k in range(TINE_SLOTS)]
-    return (*rows, z.y_max - TINE_WIDTH_M / 2)
+    """Rack-frame y of the rows of tines, one pitch apart: the zone's inner edge, between slots,
+    and along the side wall (which is lower than a plate's lean)."""
+    y0 = tine_zone(rack_name).y_min
+    return tuple(y0 + k * TINE_PITCH_M for k in range(TINE_SLOTS + 1))
 
 
 def tine_slots_y(rack_name: str) -> tuple[float, ...]:
-    z = tine_zone(rack_name)
-    return tuple(z.y_min + (k + 0.5) * TINE_PITCH_M for k in range(TINE_SLOTS))
+    y0 = tine_zone(rack_name).y_min
+    return tuple(y0 + (k + 0.5) * TINE_PITCH_M for k in range(TINE_SLOTS))
 
 
 @cache
@@ -205,13 +211,15 @@ def candidates(rack_name: str, category_name: str) -> tuple[Candidate, ...]:
     Plates stand in the tine zone's slots, anywhere along a slot; every other category on a
     grid over the upright zone. Along a grid, neighbouring candidates overlap, so a placed
     dish removes several, as in the original code (no fixed places). Order: back of the rack
-    first (far from the robot, +x), then left to right (-y to +y).
+    first (far from the robot, +x), then left to right (-y to +y); the tine slots right to
+    left (+y to -y): the hand sets a plate down from the slot on the plate's -y side (the
+    arm's; from +y the wrist is out of reach over both racks), which must still be empty.
     """
     probe = Candidate(0, rack_name, category_name, (0.0, 0.0))
     hx, hy, _ = probe.half_extents_m
     if category_name in IN_TINES:
         zone = tine_zone(rack_name)
-        ys = [y for y in tine_slots_y(rack_name) if y + hy <= zone.y_max]
+        ys = [y for y in reversed(tine_slots_y(rack_name)) if y + hy <= zone.y_max]
     else:
         zone = upright_zone(rack_name)
         ys = _grid(zone.y_min, zone.y_max, hy)
