@@ -182,3 +182,12 @@ def test_the_scenarios_calibrated_maps_reach_the_tokenizer(tmp_path):
     perception, _ = add_planner(builder, station, scenario, ExpertPolicy(), None)
     assert perception.tokenizer._maps.to_sim([0.3, 0.5, 0.5], "counter") == pytest.approx([0.32, 0.5, 0.5],
                                                                                            abs=1e-6)
+
+
+def test_hardware_check_over_lcm_leaves_moving_to_drake_franka_driver(tmp_path):
+    scenario = tmp_path / "lcm.yaml"
+    scenario.write_text(ARM_ONLY_YAML.replace("realsense_serials: [],", "realsense_serials: [], interface: lcm,"))
+    for flag in ("--move-home", "--recover"):
+        done = _cli("hardware", "check", "--scenario", str(scenario), flag)
+        assert done.returncode == 2 and done.stderr.strip().count("\n") == 0, done.stderr
+        assert f"driver.interface: lcm: {flag} is drake-franka-driver's to do there" in done.stderr

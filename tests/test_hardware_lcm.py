@@ -104,3 +104,27 @@ def test_a_silent_lcm_bus_is_a_lost_connection(franky_server):
     gate = station.GetSubsystemByName("lcm_arm_gate")
     assert gate.detected_after_s < 0.1, gate.detected_after_s
     assert time.monotonic() - t0 < 0.5  # the test's wall clock, on a loaded machine
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(120)
+def test_hardware_check_reads_the_arm_from_the_lcm_bus_and_the_hand_from_franky(franky_server):
+    from pydrake.lcm import DrakeLcm
+    from pydrake.systems.analysis import Simulator
+
+    from ttp_drake.hardware.check import run_check
+    from ttp_drake.hardware.lcm import MakeSimulatedLcmPanda
+
+    sim_scenario, hw_scenario = _scenarios()
+    lcm = DrakeLcm("memq://")
+    silent = run_check(hw_scenario, lcm=lcm)  # nobody answers on the bus: one line, not ok
+    assert not silent["ok"] and "no PANDA_STATUS on memq://" in silent["problems"][0]
+    robot = MakeSimulatedLcmPanda(sim_scenario, lcm)
+    robot_sim = Simulator(robot)
+    robot.GetInputPort("hand.position").FixValue(robot_sim.get_mutable_context(), [0.08])
+    report = run_check(hw_scenario, lcm=lcm, lcm_pump=lambda: _pump(robot_sim))
+    assert report["ok"], report["problems"]
+    assert report["interface"] == "lcm" and report["arm"]["in_envelope"]
+    assert np.allclose(report["arm"]["q"], sim_scenario.panda.q0, atol=2e-3)
+    assert report["arm"]["robot_mode"] in ("other", "idle", "move") and not report["arm"]["has_errors"]
+    assert 0.0 <= report["hand"]["width_m"] <= report["hand"]["max_width_m"]

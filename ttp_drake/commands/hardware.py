@@ -29,9 +29,9 @@ def run_check(args) -> int:
     scenario = load_scenario(args.scenario, args.scenario_name)
     if not scenario.hardware:
         raise UserError(f"{args.scenario}[{args.scenario_name}]: hardware: false: not a hardware scenario")
-    if scenario.driver.interface != "franky":
-        raise UserError(f"{args.scenario}[{args.scenario_name}]: driver.interface: "
-                        f"{scenario.driver.interface!r}: hardware check speaks franky only")
+    if scenario.driver.interface == "lcm" and (args.move_home or args.recover):
+        raise UserError(f"{args.scenario}[{args.scenario_name}]: driver.interface: lcm: "
+                        f"{'--move-home' if args.move_home else '--recover'} is drake-franka-driver's to do there")
     report = run_check(scenario, move_home=args.move_home, recover=args.recover)
     print_report(report)
     if args.json:

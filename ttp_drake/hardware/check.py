@@ -69,6 +69,33 @@ def check_arm(robot, envelope) -> dict:
     return out
 
 
+# lcmt_panda_status.robot_mode, by name; the last three are errors the robot must recover from
+LCM_MODES = {"kOther": "other", "kIdle": "idle", "kMove": "move", "kGuiding": "guiding",
+             "kReflex": "reflex", "kUserStopped": "user stopped",
+             "kAutomaticErrorRecovery": "automatic error recovery"}
+LCM_ERROR_MODES = ("reflex", "user stopped", "automatic error recovery")
+
+
+def check_lcm_arm(lcm, envelope, pump=None) -> dict:
+    """`check_arm` from drake-franka-driver's first lcmt_panda_status on the bus (`pump()`
+    runs an in-process other end meanwhile)."""
+    from ttp_drake.hardware.lcm import wait_for_status
+
+    msg = wait_for_status(lcm, pump=pump)
+    q, v = np.asarray(msg.joint_position, float), np.asarray(msg.joint_velocity, float)
+    mode = next((name for k, name in LCM_MODES.items() if getattr(msg, k) == msg.robot_mode),
+                str(msg.robot_mode))
+    out = {"q": q.round(4).tolist(), "dq": v.round(4).tolist(), "robot_mode": mode,
+           "has_errors": mode in LCM_ERROR_MODES}
+    out["errors"] = f"the robot is in {mode} mode" if out["has_errors"] else ""
+    try:
+        envelope.check_position(q)
+        out["in_envelope"], out["envelope"] = True, ""
+    except FrankaError as e:
+        out["in_envelope"], out["envelope"] = False, str(e)
+    return out
+
+
 def check_hand(gripper) -> dict:
     return {"width_m": round(float(gripper.width), 4), "max_width_m": round(float(gripper.max_width), 4),
             "is_grasped": bool(gripper.is_grasped), "server_version": int(gripper.server_version)}
@@ -116,30 +143,42 @@ def check_cameras(scenario, sources=None, connected: list[str] | None = None) ->
 
 
 def run_check(scenario, robot=None, gripper=None, camera_sources=None, move_home: bool = False,
-              recover: bool = False) -> dict:
+              recover: bool = False, lcm=None, lcm_pump=None) -> dict:
     """The report of `ttp-drake hardware check` (a dict), with `ok` false where anything
-    failed: not connected, robot errors, joints outside the envelope, a missing camera."""
-    from ttp_drake.hardware.franka import configure, connect, move_to
+    failed: not connected, robot errors, joints outside the envelope, a missing camera.
+    With `driver.interface: lcm` the arm is read from drake-franka-driver's status on
+    `driver.lcm_url` (or `lcm`, with `lcm_pump` running its other end) and the hand from
+    franky on `franka_hostname`; moving and recovering are drake-franka-driver's there."""
+    from ttp_drake.hardware.franka import configure, connect, connect_gripper, move_to
     from ttp_drake.hardware.limits import robot_limits
     from ttp_drake.hardware.station import make_envelope
 
     d = scenario.driver
-    report = {"versions": versions(d.robot), "hostname": d.franka_hostname, "problems": []}
+    over_lcm = d.interface == "lcm"
+    report = {"versions": versions(d.robot), "hostname": d.lcm_url if over_lcm else d.franka_hostname,
+              "interface": d.interface, "problems": []}
     envelope = make_envelope(scenario)
     try:
-        if robot is None or gripper is None:
-            robot, gripper = connect(d.franka_hostname, d.realtime)
-        report["arm"] = check_arm(robot, envelope)
-        report["hand"] = check_hand(gripper)
+        if over_lcm:
+            from pydrake.lcm import DrakeLcm
+
+            report["arm"] = check_lcm_arm(lcm or DrakeLcm(d.lcm_url), envelope, lcm_pump)
+            report["hand"] = check_hand(gripper or connect_gripper(d.franka_hostname))
+            move_home = recover = False  # (refused before: the command says so)
+        else:
+            if robot is None or gripper is None:
+                robot, gripper = connect(d.franka_hostname, d.realtime)
+            report["arm"] = check_arm(robot, envelope)
+            report["hand"] = check_hand(gripper)
     except FrankaError as e:
         report["problems"].append(str(e))
         robot = None
     except Exception as e:  # franky's network and command exceptions
         report["problems"].append(f"the Franka failed: {one_line(e)}")
         robot = None
-    if robot is not None:
+    if "arm" in report:
         arm = report["arm"]
-        if arm["has_errors"] and recover:
+        if arm["has_errors"] and recover and robot is not None:
             arm["recovered"] = bool(robot.recover_from_errors())
             arm["has_errors"] = bool(robot.has_errors)
         if arm["has_errors"]:
@@ -147,7 +186,7 @@ def run_check(scenario, robot=None, gripper=None, camera_sources=None, move_home
                                       + ("" if recover else " (--recover calls recover_from_errors)"))
         if not arm["in_envelope"]:
             report["problems"].append(f"the arm is outside the envelope: {arm['envelope']}")
-        if move_home and not arm["has_errors"]:
+        if move_home and not arm["has_errors"] and robot is not None:
             configure(robot, robot_limits(d.robot), d.safety, d.relative_dynamics_factor)
             move_to(robot, envelope, scenario.panda.q0, d.motion_factors.home)
             report["arm"]["q_after_move_home"] = np.round(robot.current_joint_state.position, 4).tolist()
