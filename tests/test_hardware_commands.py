@@ -186,7 +186,8 @@ def test_the_scenarios_calibrated_maps_reach_the_tokenizer(tmp_path):
 
 def test_hardware_check_over_lcm_leaves_moving_to_drake_franka_driver(tmp_path):
     scenario = tmp_path / "lcm.yaml"
-    scenario.write_text(ARM_ONLY_YAML.replace("realsense_serials: [],", "realsense_serials: [], interface: lcm,"))
+    scenario.write_text(ARM_ONLY_YAML.replace("realsense_serials: [],",
+                                              "realsense_serials: [], interface: lcm,"))
     for flag in ("--move-home", "--recover"):
         done = _cli("hardware", "check", "--scenario", str(scenario), flag)
         assert done.returncode == 2 and done.stderr.strip().count("\n") == 0, done.stderr

@@ -30,8 +30,9 @@ def run_check(args) -> int:
     if not scenario.hardware:
         raise UserError(f"{args.scenario}[{args.scenario_name}]: hardware: false: not a hardware scenario")
     if scenario.driver.interface == "lcm" and (args.move_home or args.recover):
+        flag = "--move-home" if args.move_home else "--recover"
         raise UserError(f"{args.scenario}[{args.scenario_name}]: driver.interface: lcm: "
-                        f"{'--move-home' if args.move_home else '--recover'} is drake-franka-driver's to do there")
+                        f"{flag} is drake-franka-driver's to do there")
     report = run_check(scenario, move_home=args.move_home, recover=args.recover)
     print_report(report)
     if args.json:

@@ -61,12 +61,15 @@ def check_arm(robot, envelope) -> dict:
     state = robot.state
     out["errors"] = str(state.current_errors) if robot.has_errors else ""
     out["robot_mode"] = str(state.robot_mode)
+    return out | _in_envelope(envelope, q)
+
+
+def _in_envelope(envelope, q: np.ndarray) -> dict:
     try:
         envelope.check_position(q)
-        out["in_envelope"], out["envelope"] = True, ""
+        return {"in_envelope": True, "envelope": ""}
     except FrankaError as e:
-        out["in_envelope"], out["envelope"] = False, str(e)
-    return out
+        return {"in_envelope": False, "envelope": str(e)}
 
 
 # lcmt_panda_status.robot_mode, by name; the last three are errors the robot must recover from
@@ -88,12 +91,7 @@ def check_lcm_arm(lcm, envelope, pump=None) -> dict:
     out = {"q": q.round(4).tolist(), "dq": v.round(4).tolist(), "robot_mode": mode,
            "has_errors": mode in LCM_ERROR_MODES}
     out["errors"] = f"the robot is in {mode} mode" if out["has_errors"] else ""
-    try:
-        envelope.check_position(q)
-        out["in_envelope"], out["envelope"] = True, ""
-    except FrankaError as e:
-        out["in_envelope"], out["envelope"] = False, str(e)
-    return out
+    return out | _in_envelope(envelope, q)
 
 
 def check_hand(gripper) -> dict:
