@@ -82,6 +82,15 @@ def summary(r: dict[str, float]) -> dict[str, float]:
 STOP_FIELDS = ("max_updates", "max_minutes", "patience", "threads")
 
 
+# What a new run's card says the checkpoint is (a continued run keeps its card's).
+DESCRIPTIONS = {
+    "ttp": "TTP (Transformer Task Planner) for dishwasher loading: watches one demonstration (the "
+           "prompt) and loads a new scene the same way, for preferences it never saw in training.",
+    "gnn": "GNN-IL baseline checkpoint: attention over the situation's instances with a one-hot of "
+           "the training preference (no prompt).",
+}
+
+
 class Trainer(TrainingLoop):
     """Imitation (TTP or GNN-IL) on expert sessions, data-parallel under torchrun (gloo: every
     process takes its share of each batch, DDP averages the gradients)."""
@@ -187,8 +196,7 @@ class Trainer(TrainingLoop):
         t = self.cfg.train
         return {
             **self.card_common(old),
-            "description": old.get("description", "TTP checkpoint" if self.cfg.model.kind == "ttp"
-                                   else "GNN-IL baseline checkpoint"),
+            "description": old.get("description", DESCRIPTIONS[self.cfg.model.kind]),
             "data": {
                 "dir": str(self.data_dir), "sessions": self.n_sessions,
                 "train_sessions": sum(len(v) for v in self.train_s.values()),
