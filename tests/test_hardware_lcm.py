@@ -119,6 +119,8 @@ def test_hardware_check_reads_the_arm_from_the_lcm_bus_and_the_hand_from_franky(
     lcm = DrakeLcm("memq://")
     silent = run_check(hw_scenario, lcm=lcm)  # nobody answers on the bus: one line, not ok
     assert not silent["ok"] and "no PANDA_STATUS on memq://" in silent["problems"][0]
+    with pytest.raises(ValueError, match="drake-franka-driver's"):  # never silently skipped
+        run_check(hw_scenario, lcm=lcm, move_home=True)
     robot = MakeSimulatedLcmPanda(sim_scenario, lcm)
     robot_sim = Simulator(robot)
     robot.GetInputPort("hand.position").FixValue(robot_sim.get_mutable_context(), [0.08])

@@ -91,7 +91,7 @@ def test_tine_slots_are_one_pitch_wide_the_last_against_the_side_wall(rack):
 
 @pytest.mark.parametrize("cat", layout.IN_TINES)
 def test_the_expert_fills_tine_slots_so_the_hands_side_of_each_plate_is_free(cat):
-    # The hand takes a plate from the slot on its -y side (the arm's): that slot must be empty
+    # The hand sets a plate down from the slot on its -y side (the arm's): that slot must be empty
     # where the plate stands when it is placed, so the slots fill from +y.
     from ttp_drake.task.state import Action, Dish, State
 

@@ -153,6 +153,8 @@ def run_check(scenario, robot=None, gripper=None, camera_sources=None, move_home
 
     d = scenario.driver
     over_lcm = d.interface == "lcm"
+    if over_lcm and (move_home or recover):
+        raise ValueError("over LCM, moving home and recovering from errors are drake-franka-driver's")
     report = {"versions": versions(d.robot), "hostname": d.lcm_url if over_lcm else d.franka_hostname,
               "interface": d.interface, "problems": []}
     envelope = make_envelope(scenario)
@@ -162,7 +164,6 @@ def run_check(scenario, robot=None, gripper=None, camera_sources=None, move_home
 
             report["arm"] = check_lcm_arm(lcm or DrakeLcm(d.lcm_url), envelope, lcm_pump)
             report["hand"] = check_hand(gripper or connect_gripper(d.franka_hostname))
-            move_home = recover = False  # (refused before: the command says so)
         else:
             if robot is None or gripper is None:
                 robot, gripper = connect(d.franka_hostname, d.realtime)

@@ -42,31 +42,28 @@ def plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q
     `skip_grasps`: how many of the best grasps of this dish already missed (tried last).
     `grasps`: those the point-cloud selector found on the dish (`GraspSelectorSystem`), tried
     after the category pinches on its perceived pose."""
-    name, plan = _plan_action(model, action, perceived, q_now, dishwasher_q, t0_s, skip_grasps, grasps)
-    return name, motions.retime(plan, _speed_fraction(action, perceived))
-
-
-def _speed_fraction(action: Action, perceived: Perceived) -> float:
-    """Of the joints' speed limits: a dish is carried slower where it twists in the pads."""
-    if action.kind != "place":
-        return motions.PLAN_SPEED_FRACTION
-    od = next(o for o in perceived.observation.dishes if o.ref == int(action.target))
-    return P.CARRY_SPEED_FRACTION.get(od.category, motions.PLAN_SPEED_FRACTION)
+    name, plan, fraction = _plan_action(model, action, perceived, q_now, dishwasher_q, t0_s,
+                                        skip_grasps, grasps)
+    return name, motions.retime(plan, fraction)
 
 
 def _plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, q_now: np.ndarray,
                  dishwasher_q: np.ndarray, t0_s: float, skip_grasps: int,
-                 grasps: list[G.Grasp] | None) -> tuple[str, list[motions.Waypoint]]:
+                 grasps: list[G.Grasp] | None) -> tuple[str, list[motions.Waypoint], float]:
+    """(name, plan, the fraction of the joints' speed limits it may be played at: a plate is
+    carried slower, `primitives.CARRY_SPEED_FRACTION`)."""
+    fast = motions.PLAN_SPEED_FRACTION
     door, top, bottom = (float(v) for v in dishwasher_q[:3])
     if action.kind == "toggle":
         if action.target == "door":
             if door < 0.5 * layout.DISHWASHER.door_open_rad:
-                return "open door", P.open_door(model, q_now, t0_s)
-            return "close door", P.close_door(model, q_now, t0_s, door)
+                return "open door", P.open_door(model, q_now, t0_s), fast
+            return "close door", P.close_door(model, q_now, t0_s, door), fast
         out = {"top": top, "bottom": bottom}[action.target]
         goal = 0.0 if out > 0.5 * layout.rack(action.target).travel_m else P.RACK_PULL_M
         verb = "push in" if goal == 0.0 else "pull out"
-        return f"{verb} the {action.target} rack", P.move_rack(model, q_now, t0_s, action.target, out, goal)
+        return (f"{verb} the {action.target} rack", P.move_rack(model, q_now, t0_s, action.target, out, goal),
+                fast)
     od = next(o for o in perceived.observation.dishes if o.ref == int(action.target))
     # The category pinches first: in physics they picked 12 of 12 dishes where the cloud's
     # antipodal grasps picked 10 (`ttp-drake bench grasps`); the cloud's follow them.
@@ -78,10 +75,11 @@ def _plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, 
         raise P.CannotExecute(f"no reachable, collision-free pinch of the {od.category} at "
                               f"{np.round(od.pose_W[:3], 3).tolist()}")
     if action.kind == "sink":
-        return plan_sink(model, od.category, od.pose_W, q_now, t0_s, cands)
+        return (*plan_sink(model, od.category, od.pose_W, q_now, t0_s, cands), fast)
     cand = layout.candidates(action.rack, od.category)[action.candidate]
     target = rack_target_W(action.rack, cand, {"top": top, "bottom": bottom}[action.rack])
-    return plan_place(model, od.category, od.pose_W, target, q_now, t0_s, cands, action.rack)
+    return (*plan_place(model, od.category, od.pose_W, target, q_now, t0_s, cands, action.rack),
+            P.CARRY_SPEED_FRACTION.get(od.category, fast))
 
 
 def plan_place(model: motions.ArmModel, category_name: str, pose_W, target_W, q_now, t0_s: float,
