@@ -488,7 +488,8 @@ def test_grasps_on_the_rendered_cloud_carry_each_dish_to_the_sink(model):
     """Station cameras -> fusion -> segmentation (each detection's points) -> select_grasp ->
     pick and drop in the sink, in physics: a cup turned 30 degrees, a tray turned 90 and a
     small plate, each taken by its grasp from the point cloud, end in the sink."""
-    from ttp_drake.bench.grasps import in_sink, look, play, station_with_perception
+    from ttp_drake.bench.grasps import in_sink, look, station_with_perception
+    from ttp_drake.scene.motions import run_waypoints
     from ttp_drake.station import dish_poses
 
     x0, y0 = _near_spot()
@@ -505,10 +506,10 @@ def test_grasps_on_the_rendered_cloud_carry_each_dish_to_the_sink(model):
         name = min(truth, key=lambda n: np.linalg.norm(truth[n].translation() - od.pose_W[:3]))
         plan = P.pick_and_drop_in_sink(model, q, ctx.get_time(), grasps[0], cat, od.pose_W)
         t_open = [w for w in plan if w.width_m == 0.0][-1].t_s
-        play(sim, station, [w for w in plan if w.t_s <= t_open])
+        run_waypoints(sim, station, [w for w in plan if w.t_s <= t_open])
         held_z = dish_poses(station, ctx)[name].translation()[2]
         assert held_z > layout.COUNTER_TOP_Z_M + 0.05, (cat, "not carried over the sink")
-        play(sim, station, [w for w in plan if w.t_s >= t_open])
+        run_waypoints(sim, station, [w for w in plan if w.t_s >= t_open])
         sim.AdvanceTo(ctx.get_time() + 1.0)
         p = dish_poses(station, ctx)[name].translation()
         assert in_sink(p) and p[2] < held_z - 0.05, (cat, p)  # let go, it fell into the basin

@@ -241,3 +241,34 @@ def test_every_primitive_plan_keeps_the_joints_within_their_speed_limits():
     assert np.any(motions.plan_speed_rad_s(raw) > limit)
     times = [w.t_s for w in plan]
     assert times == sorted(times) and times[-1] >= raw[-1].t_s
+
+
+def test_a_plate_comes_down_over_its_slot_from_above_every_dish_its_rack_may_hold():
+    """The third big plate of the bottom rack (behind the first in its slot's row): the arm's
+    carry ends high over the slot, the plate's lowest point above the tallest dish a rack
+    holds, and the plate comes straight down from there (arriving at the top of the approach
+    directly, it ran into the first plate's top in physics)."""
+    m = motions.arm_model()
+    cat = "big_plate"
+    pose = _pose([0.05, -0.90, layout.COUNTER_TOP_Z_M + category(cat).half_extents_m[2]])
+    out = P.RACK_PULL_M
+    target = rack_target_W("bottom", layout.candidates("bottom", cat)[2], out)
+    q0 = np.array(motions.panda.HOME_Q)
+    tries = [(g, v) for g in G.select_grasps(m, cat, pose, q0, top_k=12) for v in P.place_variants(cat)]
+    plan = None
+    while plan is None and tries:  # the first grasp and variant that plans, as the closed loop takes it
+        g, v = tries.pop(0)
+        try:
+            plan = P.pick_and_place(m, q0, 0.0, g, cat, pose, target, v)
+        except P.CannotExecute:
+            pass
+    assert plan is not None
+    X_place, X_OG = P.place_pose(cat, pose, g.X_WG, target, v)
+    top = P.place_approach(X_place, X_OG.inverse(), cat, P.PLACE_ABOVE_M)[0] @ X_OG.inverse()
+    pts = C.dish_points_O(cat).T
+    floor = layout.rack("bottom").floor_z_m
+    held = [motions.tcp_pose(m, w.q) @ X_OG.inverse() for w in plan if w.width_m == 0.0]
+    over = [X for X in held if np.linalg.norm(X.translation()[:2] - top.translation()[:2]) < 0.005]
+    lowest = float(np.min(over[0].multiply(pts)[2]))
+    assert lowest > floor + P._tallest_in_rack_m() + P.ARRIVE_CLEAR_M - 0.003
+    assert min(np.linalg.norm(X.translation() - top.translation()) for X in over) < 0.003  # straight down

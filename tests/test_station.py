@@ -1,6 +1,7 @@
 """The station in real physics: resting dishes, racks sliding with dishes, grasps, pushes,
 cameras that see the dishes where the plant has them, and a Meshcat recording that renders."""
 
+import math
 import shutil
 import subprocess
 
@@ -273,13 +274,16 @@ def test_hand_pushes_the_door_open_up_to_its_limit():
     m = motions.arm_model()
     q0 = np.array(s.panda.q0)
     R = motions.R_WG_DOWN_X
-    qa = motions.solve_ik(m, RigidTransform(R, [0.42, 0, 0.45]), q0)
-    # Down to 5 mm below the flat door's inner face: the hinge's limit must stop it.
-    qb = motions.solve_ik(m, RigidTransform(R, [0.42, 0, layout.DISHWASHER.hinge_z_m]), qa)
+    # Above the door's face, then straight down to 5 mm below the flat door's inner face: the
+    # hinge's limit must stop it.
+    X_a = RigidTransform(R, [0.42, 0, 0.55])
+    qa = motions.solve_ik(m, X_a, q0)
+    down = motions.straight_line(m, X_a, RigidTransform(R, [0.42, 0, layout.DISHWASHER.hinge_z_m]), qa,
+                                 2.0, 4.0, 0.0)
     seen = []
     motions.run_waypoints(
-        sim, station, [W(0, q0, 0.08), W(0.5, q0, 0.0), W(2.0, qa, 0.0), W(4.0, qb, 0.0),
-                       W(4.5, qb, 0.0)],
+        sim, station,
+        [W(0, q0, 0.08), W(0.5, q0, 0.0), W(2.0, qa, 0.0)] + down[1:] + [W(4.5, down[-1].q, 0.0)],
         monitor=lambda c: seen.append(station.GetOutputPort("dishwasher.state").Eval(c)[:3]))
     seen = np.array(seen)
     limit = layout.DISHWASHER.door_open_rad
@@ -520,7 +524,10 @@ def test_cup_placed_at_a_rack_candidate_rests_there():
         + [W(10.0, up[-1].q, 0.08)])
     X = dish_poses(station, ctx)[station_dishes(station)[0].name]
     assert np.linalg.norm(X.translation() - goal) < 0.01, (X.translation(), goal)
-    assert X.rotation().ToAngleAxis().angle() < 0.05, "upright"
+    z = X.rotation().matrix()[:, 2]
+    assert z[2] > np.cos(0.05), "upright"
+    yaw = math.atan2(X.rotation().matrix()[1, 0], X.rotation().matrix()[0, 0])
+    assert abs(yaw) < 0.1, "its handle along the rack's x, as the candidate's footprint assumes"
 
 
 @pytest.mark.slow
@@ -641,3 +648,35 @@ def test_two_trays_set_down_side_by_side_stand_where_the_expert_puts_them():
         off = X.translation() - rack_target_W("bottom", cand, out)[:3]
         assert abs(off[1]) < 0.01 and abs(off[0]) < 0.03 and abs(off[2]) < 0.005, (name, off)
         assert abs(X.rotation().matrix()[1, 2]) > np.cos(np.radians(3)), f"{name} is not on edge"
+
+
+def test_a_plan_is_fed_to_the_station_at_every_step_of_its_plant():
+    """The station differentiates panda.position once a plant step: a command held over
+    several steps would jolt the arm at every change (fed every 10 ms, it shook a held plate)."""
+    s = load_scenario()
+    station, sim, ctx = _sim(s)
+    q0 = np.array(s.panda.q0)
+    commanded = []
+    port = station.GetInputPort("panda.position")
+    motions.run_waypoints(sim, station, [W(0.0, q0, 0.08), W(0.2, q0 + 0.05, 0.08)],
+                          monitor=lambda c: commanded.append(port.Eval(c).copy()))
+    assert len(commanded) == round(0.2 / s.plant.time_step)
+    assert all(np.any(b != a) for a, b in zip(commanded, commanded[1:]))
+
+
+@pytest.mark.slow
+def test_three_big_plates_stand_in_their_bottom_rack_slots(tmp_path):
+    """`ttp-drake bench placements`: three big plates set down one after the other in the
+    bottom rack's first slots by the closed loop's planner and plan player stand in their
+    slots (the third, behind the first in its row, came down on the first's top before the
+    carry ended above every dish the rack may hold), turned less than 2 degrees in the pads."""
+    import json
+
+    from ttp_drake.cli import main
+
+    out = tmp_path / "placements.json"
+    assert main(["bench", "placements", "--category", "big_plate", "--rack", "bottom", "--dishes", "3",
+                 "--yaws", "0", "--json", str(out)]) == 0
+    report = json.loads(out.read_text())
+    assert report["in_place"] == 3, [r["offset_mm"] for r in report["rows"]]
+    assert max(abs(r["twist_deg"]) for r in report["rows"]) < 2.0

@@ -17,6 +17,7 @@ BENCHMARKS: dict[str, str] = {
     "episode": "ttp_drake.bench.episode",
     "grasps": "ttp_drake.bench.grasps",
     "plans": "ttp_drake.bench.plans",
+    "placements": "ttp_drake.bench.placements",
 }
 
 

@@ -77,22 +77,6 @@ def look(sim, station, perception):
             station.GetOutputPort("dishwasher.state").Eval(sctx))
 
 
-def play(sim, station, plan: list, dt_s: float = 0.01) -> None:
-    """Feeds a primitive's joint plan (`motions.Waypoint`s) into the station's command ports,
-    the station inside a larger diagram, until the plan's last waypoint."""
-    from ttp_drake.scene import motions
-
-    ctx = sim.get_mutable_context()
-    sctx = station.GetMyMutableContextFromRoot(ctx)
-    t = plan[0].t_s
-    while t < plan[-1].t_s - 1e-9:
-        t = min(t + dt_s, plan[-1].t_s)
-        q, w = motions.interpolate(plan, t)
-        station.GetInputPort("panda.position").FixValue(sctx, q)
-        station.GetInputPort("hand.position").FixValue(sctx, [w])
-        sim.AdvanceTo(t)
-
-
 def run_scene(seed: int, dishes: int, sampler_name: str) -> list[dict]:
     """One scene with one sampler: a row per pick tried (see the module docstring), and a last
     row (`outcome` "scene") with how many of the scene's dishes ended in the sink."""
@@ -141,7 +125,7 @@ def run_scene(seed: int, dishes: int, sampler_name: str) -> list[dict]:
         if plan is None:
             rows.append({**row, "outcome": "cannot_execute", "reason": why})
             continue
-        play(sim, station, plan)
+        motions.run_waypoints(sim, station, plan)
         sim.AdvanceTo(ctx.get_time() + 1.0)
         after = dish_poses(station, ctx)
         p = after[name].translation()

@@ -12,7 +12,7 @@ saying why, so the caller reports it instead of pretending.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
@@ -24,6 +24,7 @@ from ttp_drake.scene import motions, panda
 from ttp_drake.scene.dishes import wall_flare_rad
 from ttp_drake.scene.dishwasher import DOOR_HANDLE_GAP_M, HANDLE_BAR_M, RACK_HANDLE_GAP_M, RACK_WIRE_M
 from ttp_drake.task import layout
+from ttp_drake.task.categories import CATEGORY_NAMES, category
 
 W = motions.Waypoint
 OPEN_M = 0.08
@@ -137,12 +138,12 @@ def place_variants(category_name: str) -> list[PlaceVariant]:
 # which has 4.5 mm of play.
 HELD_SLIP_M = {"big_plate": 0.0055, "small_plate": 0.008}
 # Plates are carried at this fraction of the joints' speed limits (`motions.retime`), not
-# motions.PLAN_SPEED_FRACTION: the pads hold a plate's rim on a short line along the closing
-# axis, and little resists a twist about it. Measured in physics, a big plate turned on edge
-# and carried to the top rack twisted 5.7-6.7 degrees about that axis at 0.6 of the limits,
-# 1.4-1.7 at 0.2-0.3; a slot leaves a plate 2 degrees of twist at the height of the tines
-# (4.5 mm of play each side over the plate's 22 cm chord there), more and it comes down on
-# their tops.
+# motions.PLAN_SPEED_FRACTION: a plate held by its rim turns in the pads about the closing
+# axis as the arm swings, and a slot leaves a plate 2 degrees of twist at the height of the
+# tines (4.5 mm of play each side over the plate's 22 cm chord there); more and it comes down
+# on their tops. Measured with `ttp-drake bench placements` (the closed loop's planner and
+# plan player, two big plates a rack at two yaws): at 0.6 of the limits 7 of 8 stood in their
+# slots (one twisted 3 degrees and fell 12 cm off), at 0.3 all 8, twisted at most 3 degrees.
 CARRY_SPEED_FRACTION = {"big_plate": 0.3, "small_plate": 0.3}
 
 
@@ -271,7 +272,14 @@ def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str
 
     def build(q_above):
         plan = list(picked)
-        _free_move(carrying, plan, q_above, 0.0, 0.8, 1.5, "carrying over the target")
+        # The plate's lowest point at the top of the approach is above_m + the drop over the floor.
+        arrive = _arrive_from_above(model, q_above, approach[0], X_OG.inverse(), category_name,
+                                    -(above_m + variant.drop_m)) if category_name in layout.IN_TINES else []
+        q_arrive = arrive[0].q if arrive else q_above
+        _free_move(carrying, plan, q_arrive, 0.0, 0.8, 1.5, "carrying over the target")
+        if arrive:
+            t = plan[-1].t_s
+            plan += [replace(w, t_s=w.t_s + t) for w in arrive[1:]]
         t = plan[-1].t_s
         for X_a, X_b in zip(approach, approach[1:]):
             plan += _line(model, X_a, X_b, plan[-1].q, t, t + 1.2, 0.0, "placing")
@@ -287,6 +295,45 @@ def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str
 
     q_above = _ik(model, approach[0], picked[-1].q, "over the target")
     return _first_branch(model, approach[0], q_above, build)
+
+
+# A plate is carried to above every dish its rack may hold before it comes down over its
+# slot: the arm's free move ends at the top of the approach (PLACE_ABOVE_M over the release,
+# below the tops of dishes already standing in the rack), and a plate arriving there along
+# its slot's row ran into the top of the plate standing in the same row (in physics, `ttp-drake
+# bench placements --dishes 3`: the third big plate of the bottom rack, at both yaws). The
+# plate's lowest point arrives ARRIVE_CLEAR_M above the tallest dish a rack holds. (Trays,
+# set down this way, landed no better: 5 of 12 in their place either way.)
+ARRIVE_CLEAR_M = 0.02
+
+
+def _tallest_in_rack_m() -> float:
+    """Height above a rack's floor of the tallest dish a rack holds, standing as it stands."""
+    def height(name: str) -> float:
+        hx, hy, hz = category(name).half_extents_m
+        return 2.0 * max(hx, hy) if name in layout.STAND_ON_EDGE else 2.0 * hz
+    return max(height(name) for name in CATEGORY_NAMES)
+
+
+def _arrive_from_above(model, q_above, X_above: RigidTransform, X_GO: RigidTransform, category_name: str,
+                       floor_below_m: float) -> list[motions.Waypoint]:
+    """Waypoints (times from 0) from high over the target straight down to X_above: at first
+    the held dish's lowest point ARRIVE_CLEAR_M above the tallest dish its rack may hold, the
+    rack's floor lying `floor_below_m` (negative) from that point with the hand at X_above.
+    [] when X_above is high enough already, or the arm cannot reach the pose above it (it
+    then arrives at X_above directly)."""
+    rise = floor_below_m + _tallest_in_rack_m() + ARRIVE_CLEAR_M
+    if rise <= 0.0:
+        return []
+    X_high = RigidTransform(X_above.rotation(), X_above.translation() + [0.0, 0.0, rise])
+    try:
+        q_high = motions.solve_ik(model, X_high, q_above)
+        down = motions.straight_line(model, X_high, X_above, q_high, 0.0, 0.6 + 4.0 * rise, 0.0)
+    except motions.IkFailed:
+        return []
+    if not holding_clear(X_high, X_GO, category_name, 0.0):
+        return []
+    return down
 
 
 SLIDE_IN_M = (0.0, 0.06, 0.10)  # straight down, or down in front of the target and in along +x

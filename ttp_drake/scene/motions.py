@@ -226,19 +226,27 @@ def plan_speed_rad_s(waypoints: list[Waypoint]) -> np.ndarray:
     return top
 
 
-def run_waypoints(simulator, station, waypoints: list[Waypoint], dt_s: float = 0.01,
+def run_waypoints(simulator, station, waypoints: list[Waypoint], dt_s: float | None = None,
                   monitor=None) -> None:
-    """Steps the simulator from the first to the last waypoint time, feeding the
-    interpolated arm joints and hand width into panda.position and hand.position."""
+    """Steps the simulator from the first to the last waypoint time, feeding the interpolated
+    arm joints and hand width into panda.position and hand.position (of `station`, the root
+    system or inside it) every `dt_s`, by default every step of its plant: the station
+    differentiates panda.position once a step for the joints' velocity targets, and a command
+    held over several steps turns that into a jolt per change (fed every 10 ms, the arm shook
+    a held plate about the closing axis at half a radian per second: `ttp-drake bench
+    placements` plays plans through the closed loop's own controller instead)."""
     ctx = simulator.get_mutable_context()
+    sctx = station.GetMyMutableContextFromRoot(ctx)
+    if dt_s is None:
+        dt_s = station.GetSubsystemByName("plant").time_step()
     q_port, w_port = station.GetInputPort("panda.position"), station.GetInputPort("hand.position")
     t = waypoints[0].t_s
     t_end = waypoints[-1].t_s
     while t < t_end - 1e-9:
         t = min(t + dt_s, t_end)
         q, w = interpolate(waypoints, t)
-        q_port.FixValue(ctx, q)
-        w_port.FixValue(ctx, [w])
+        q_port.FixValue(sctx, q)
+        w_port.FixValue(sctx, [w])
         simulator.AdvanceTo(ctx.get_time() + dt_s)
         if monitor is not None:
             monitor(ctx)
