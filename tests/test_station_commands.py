@@ -109,3 +109,8 @@ def test_simulate_meshcat_serves_on_localhost(monkeypatch, capsys):
     assert main(["simulate", "--duration", "0.05", "--meshcat"]) == 0
     out = capsys.readouterr().out
     assert "Meshcat: http://localhost:" in out
+
+
+def test_bench_placements_names_a_bad_yaw_list(capsys):
+    assert main(["bench", "placements", "--yaws", "0,abc", "--category", "tray", "--rack", "top"]) != 0
+    assert "--yaws: '0,abc' is not a comma-separated list of degrees" in capsys.readouterr().err

@@ -7,7 +7,7 @@ where the expert would put them (each at the first candidate still free: each bu
 has the ones before it as neighbours). Each is planned by the closed loop's own planner
 (`manipulation.actions.plan_place`, the category pinches on the dish's true pose: this
 benchmark isolates carrying and setting down from perception), retimed to the closed loop's
-carry speed (`primitives.CARRY_SPEED_FRACTION`) and played by its own plan player
+carry speed (`primitives.carry_speed_fraction`, or `--speed-fraction`) and played by its own plan player
 (`PickPlaceController`); the dishes move by contact only.
 
 Per dish, read from the plant's ground truth (what the benchmark measures, not what the
@@ -32,7 +32,7 @@ CARRY_START_RAD = np.radians(2.0)  # the hand turned this far from its pick orie
 
 
 def add_arguments(p) -> None:
-    from ttp_drake.cli_types import int_in
+    from ttp_drake.cli_types import float_in, int_in
     from ttp_drake.task import layout
 
     p.add_argument("--category", choices=(*layout.STAND_ON_EDGE, "all"), default="all",
@@ -42,6 +42,9 @@ def add_arguments(p) -> None:
                    help=f"dishes set down one after the other, 1-{len(COUNTER_XY_M)} (default 2)")
     p.add_argument("--yaws", default="0,7.5", metavar="DEG,...",
                    help="yaws of the dishes on the counter, degrees (default 0,7.5)")
+    p.add_argument("--speed-fraction", type=float_in(0.05, 1.0), default=None, metavar="F",
+                   help="play the plans at this fraction of the joints' speed limits (default: the "
+                        "closed loop's, primitives.carry_speed_fraction)")
 
 
 def parse_yaws(text: str) -> list[float]:
@@ -87,7 +90,8 @@ class _Carry:
         return float(np.degrees(aa.angle() * aa.axis()[1]))
 
 
-def run_sequence(category_name: str, rack_name: str, dishes: int, yaw_deg: float) -> list[dict]:
+def run_sequence(category_name: str, rack_name: str, dishes: int, yaw_deg: float,
+                 speed_fraction: float | None = None) -> list[dict]:
     """`dishes` dishes from the counter to the rack, one after the other where the expert
     would put them (a row per dish, see the module docstring)."""
     from pydrake.common.schema import Transform
@@ -129,7 +133,7 @@ def run_sequence(category_name: str, rack_name: str, dishes: int, yaw_deg: float
     plant = station_plant(station)
     pctx = plant.GetMyContextFromRoot(ctx)
     model = Workcell().bind(tuple(dw))
-    speed = P.CARRY_SPEED_FRACTION.get(category_name, motions.PLAN_SPEED_FRACTION)
+    speed = speed_fraction or P.carry_speed_fraction(category_name)
     # The candidates the expert would fill, in its order: each the first still free.
     state = State(dishes=[Dish(i, category_name) for i in range(dishes)], door_open=True,
                   rack_out={r: r == rack_name for r in layout.RACKS})
@@ -149,8 +153,8 @@ def run_sequence(category_name: str, rack_name: str, dishes: int, yaw_deg: float
             rows.append({**row, "outcome": "cannot_execute", "reason": str(e)})
             continue
         plan = motions.retime(plan, speed)
-        closed = next(i for i, w in enumerate(plan) if w.width_m < 0.01)
-        release = next(i for i in range(closed, len(plan)) if plan[i].width_m > 0.01) - 1
+        closed = next(k for k, w in enumerate(plan) if w.width_m < 0.01)
+        release = next(k for k in range(closed, len(plan)) if plan[k].width_m > 0.01) - 1
         controller.set_plan(controller.GetMyMutableContextFromRoot(ctx), Plan(plan, "place"))
         carry = _Carry(plant, pctx, plant.GetBodyByName("body", plant.GetModelInstanceByName(dish.name)))
         sim.AdvanceTo(plan[closed].t_s)
@@ -180,7 +184,7 @@ def run(args) -> dict:
     for c in cats:
         for r in racks:
             for y in yaws:
-                for row in run_sequence(c, r, args.dishes, y):
+                for row in run_sequence(c, r, args.dishes, y, args.speed_fraction):
                     rows.append(row)
                     what = (f"twist {row['twist_deg']:+.1f} deg, {row['error_mm']:.0f} mm off, "
                             f"in {row['ended_in']}" if row["outcome"] == "set_down"

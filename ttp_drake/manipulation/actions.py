@@ -79,7 +79,7 @@ def _plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, 
     cand = layout.candidates(action.rack, od.category)[action.candidate]
     target = rack_target_W(action.rack, cand, {"top": top, "bottom": bottom}[action.rack])
     return (*plan_place(model, od.category, od.pose_W, target, q_now, t0_s, cands, action.rack),
-            P.CARRY_SPEED_FRACTION.get(od.category, fast))
+            P.carry_speed_fraction(od.category))
 
 
 def plan_place(model: motions.ArmModel, category_name: str, pose_W, target_W, q_now, t0_s: float,

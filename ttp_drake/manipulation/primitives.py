@@ -142,9 +142,16 @@ HELD_SLIP_M = {"big_plate": 0.0055, "small_plate": 0.008}
 # axis as the arm swings, and a slot leaves a plate 2 degrees of twist at the height of the
 # tines (4.5 mm of play each side over the plate's 22 cm chord there); more and it comes down
 # on their tops. Measured with `ttp-drake bench placements` (the closed loop's planner and
-# plan player, two big plates a rack at two yaws): at 0.6 of the limits 7 of 8 stood in their
-# slots (one twisted 3 degrees and fell 12 cm off), at 0.3 all 8, twisted at most 3 degrees.
+# plan player, `--category big_plate --dishes 2 --speed-fraction F`): with plates arriving from
+# above (ARRIVE_CLEAR_M), 8 of 8 stood in their slots at 0.6 and at 0.3 alike, turned at most
+# 2.7 and 3.1 degrees; before that, one of 8 twisted 3 degrees at 0.6 and fell. 0.3 stays
+# until an episode benchmark at 0.6 says otherwise.
 CARRY_SPEED_FRACTION = {"big_plate": 0.3, "small_plate": 0.3}
+
+
+def carry_speed_fraction(category_name: str) -> float:
+    """Of the joints' speed limits, how fast a plan that carries this dish may be played."""
+    return CARRY_SPEED_FRACTION.get(category_name, motions.PLAN_SPEED_FRACTION)
 
 
 def held_X_OG(category_name: str, pose_W, X_WG: RigidTransform) -> RigidTransform:
@@ -278,8 +285,8 @@ def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str
         q_arrive = arrive[0].q if arrive else q_above
         _free_move(carrying, plan, q_arrive, 0.0, 0.8, 1.5, "carrying over the target")
         if arrive:
-            t = plan[-1].t_s
-            plan += [replace(w, t_s=w.t_s + t) for w in arrive[1:]]
+            t_high = plan[-1].t_s
+            plan += [replace(w, t_s=w.t_s + t_high) for w in arrive[1:]]
         t = plan[-1].t_s
         for X_a, X_b in zip(approach, approach[1:]):
             plan += _line(model, X_a, X_b, plan[-1].q, t, t + 1.2, 0.0, "placing")
@@ -302,8 +309,9 @@ def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str
 # below the tops of dishes already standing in the rack), and a plate arriving there along
 # its slot's row ran into the top of the plate standing in the same row (in physics, `ttp-drake
 # bench placements --dishes 3`: the third big plate of the bottom rack, at both yaws). The
-# plate's lowest point arrives ARRIVE_CLEAR_M above the tallest dish a rack holds. (Trays,
-# set down this way, landed no better: 5 of 12 in their place either way.)
+# plate's lowest point arrives ARRIVE_CLEAR_M above the tallest dish a rack holds. (Trays set
+# down this way: 7 of 8 in their place against 6 of 8, `--category tray --dishes 3`; too few to
+# change them without an episode benchmark.)
 ARRIVE_CLEAR_M = 0.02
 
 
@@ -326,14 +334,13 @@ def _arrive_from_above(model, q_above, X_above: RigidTransform, X_GO: RigidTrans
     if rise <= 0.0:
         return []
     X_high = RigidTransform(X_above.rotation(), X_above.translation() + [0.0, 0.0, rise])
-    try:
-        q_high = motions.solve_ik(model, X_high, q_above)
-        down = motions.straight_line(model, X_high, X_above, q_high, 0.0, 0.6 + 4.0 * rise, 0.0)
-    except motions.IkFailed:
-        return []
     if not holding_clear(X_high, X_GO, category_name, 0.0):
         return []
-    return down
+    try:
+        q_high = motions.solve_ik(model, X_high, q_above)
+        return motions.straight_line(model, X_high, X_above, q_high, 0.0, 0.6 + 4.0 * rise, 0.0)
+    except motions.IkFailed:
+        return []
 
 
 SLIDE_IN_M = (0.0, 0.06, 0.10)  # straight down, or down in front of the target and in along +x
