@@ -140,3 +140,32 @@ def test_a_dish_pushed_a_little_by_each_missed_pinch_is_still_the_same_dish():
     seen = Perceived(Observation([other], True, {"top": True, "bottom": False}), [])
     assert tries.get(tries.key(seen, Action("place", 9, "top", 0)), 0) == 0
     assert tries.key(seen, Action("toggle", "door")) == ("toggle", "door")
+
+
+def _seen_in_bottom_rack(*trays_at):
+    from ttp_drake.perception import observation as O
+    from ttp_drake.perception.objects import Detection
+    from ttp_drake.task import layout
+    dets = []
+    for c in trays_at:
+        pose = layout.dish_in_rack_pose_W(layout.candidates("bottom", "tray")[c], True)
+        dets.append(Detection("tray", pose, "bottom", 200, np.zeros(3), np.zeros(3), pose[:3]))
+    return O.observation_from_detections(dets, O.DishwasherState(True, {"top": False, "bottom": True}))
+
+
+def test_a_placement_is_checked_on_the_dish_seen_new_in_the_rack_or_else_on_the_fingers():
+    from ttp_drake.closed_loop import _placement_check
+    from ttp_drake.task.state import Action
+    before = _seen_in_bottom_rack(6)
+    a = Action("place", 1, "bottom", 7)
+    # seen at its place: passes
+    assert _placement_check(before, _seen_in_bottom_rack(6, 7), "tray", a, 0.004) == ("", "")
+    # seen in the rack, far from its place: fails with the distance
+    why, _ = _placement_check(before, _seen_in_bottom_rack(6, 2), "tray", a, 0.004)
+    assert why == "the tray is seen in the bottom rack 18 cm from its place"
+    # the neighbour seen near the place before does not pass for the new dish; not seen at
+    # all, it was placed if the fingers held it until they opened
+    why, note = _placement_check(before, _seen_in_bottom_rack(6), "tray", a, 0.004)
+    assert why == "" and "hidden from the cameras" in note
+    why, _ = _placement_check(before, _seen_in_bottom_rack(6), "tray", a, 0.0003)
+    assert "was not in the hand when it opened (0.3 mm between the fingers)" in why

@@ -105,3 +105,37 @@ def test_a_dish_in_a_rack_short_of_its_travel_is_seen_on_the_candidate_it_stands
             q[1 if rack == "top" else 2] = travel - short_m
             seen = obs_mod.observation_from_detections([det(cat, p, rack)], obs_mod.dishwasher_state(q))
             assert seen.candidates == {0: c.index}, (cat, short_m)
+
+
+def test_a_placed_dish_the_cameras_do_not_see_is_remembered_on_its_candidate():
+    state = scene_state()
+    dw = obs_mod.DishwasherState(True, state.rack_out)
+    seen = obs_mod.observation_from_detections(detections_of(state), dw)
+    # the arm also placed a small plate at bottom candidate 2, hidden behind the tray
+    placed = [obs_mod.PlacedDish("tray", "bottom", 1), obs_mod.PlacedDish("small_plate", "bottom", 2)]
+    p = obs_mod.with_remembered(seen, placed)
+    assert len(p.observation.dishes) == len(seen.observation.dishes) + 1  # the tray is seen: not added
+    added = p.observation.dishes[-1]
+    assert (added.category, added.on_counter) == ("small_plate", False)
+    assert added.ref not in {od.ref for od in seen.observation.dishes}
+    want = layout.dish_in_rack_pose_W(layout.candidates("bottom", "small_plate")[2], True)
+    assert np.allclose(added.pose_W, want)
+    assert p.detections[-1].points == 0 and p.detections[-1].reason == obs_mod.REMEMBERED
+    # the planner's state keeps it there: its footprint is no longer free
+    s = obs_mod.state_from_observation(p)
+    assert s.dish(added.ref).location == "bottom" and s.dish(added.ref).candidate == 2
+    assert 2 not in [c.index for c in s.remaining_candidates("bottom", "small_plate")]
+
+
+def test_a_remembered_dish_seen_elsewhere_in_its_rack_or_in_a_pushed_in_rack_is_not_added():
+    state = scene_state()
+    # the glass placed at top candidate 5 fell over: the cameras see it at candidate 3
+    placed = [obs_mod.PlacedDish("glass", "top", 5)]
+    dw = obs_mod.DishwasherState(True, state.rack_out)
+    p = obs_mod.with_remembered(obs_mod.observation_from_detections(detections_of(state), dw), placed)
+    assert [od.category for od in p.observation.dishes].count("glass") == 1
+    assert p.candidates[[od.ref for od in p.observation.dishes if od.category == "glass"][0]] == 3
+    closed = obs_mod.DishwasherState(True, {"top": False, "bottom": True})
+    p = obs_mod.with_remembered(obs_mod.observation_from_detections([], closed),
+                                [obs_mod.PlacedDish("cup", "top", 0)])
+    assert p.observation.dishes == []

@@ -33,7 +33,9 @@ from ttp_drake.perception.observation import (
     MASK_RADIUS_M,
     DishMask,
     Perceived,
+    PlacedDish,
     state_from_observation,
+    with_remembered,
     without_masked,
 )
 from ttp_drake.planning import add_planner
@@ -82,7 +84,7 @@ def MakeClosedLoopDiagram(scenario: Scenario, policy: Policy, prompt: Prompt, me
     controller = builder.AddSystem(PickPlaceController(scenario.panda.q0, scenario.panda.hand_width0_m))
     for name in ("panda.position", "hand.position"):
         builder.Connect(controller.GetOutputPort(name), station.GetInputPort(name))
-    for name in ("dishwasher.state", "panda.position_measured"):  # ports of both kinds of station
+    for name in ("dishwasher.state", "panda.position_measured", "hand.state"):  # both kinds of station
         builder.ExportOutput(station.GetOutputPort(name), name)
     diagram = builder.Build()
     diagram.set_name("ttp_closed_loop")
@@ -100,6 +102,7 @@ class StepReport:
     dish: str = ""  # the station's dish instance moved (ground truth, for the report)
     ended_in: str = ""  # where that dish is after the step: counter, top, bottom, sink, ...
     error_m: float | None = None  # a placed dish's distance from its candidate pose
+    note: str = ""  # how a check passed, where it is worth saying (a dish hidden from the cameras)
 
 
 @dataclass
@@ -251,6 +254,54 @@ def _seen_near(perceived: Perceived, category_name: str, p_W, radius_m: float, o
                for od in perceived.observation.dishes)
 
 
+HELD_WIDTH_M = 0.002  # closed fingers at least this far apart hold something (a dish's wall: 4 mm)
+
+
+def release_time_s(waypoints: list[motions.Waypoint]) -> float | None:
+    """When a plan that closes the fingers opens them again (its last closed waypoint), or
+    None for a plan that never closes them and opens them after."""
+    closed = next((k for k, w in enumerate(waypoints) if w.width_m < 0.01), None)
+    if closed is None:
+        return None
+    opened = next((k for k in range(closed, len(waypoints)) if waypoints[k].width_m > 0.01), None)
+    return None if opened is None else waypoints[opened - 1].t_s
+
+
+def _rack_candidates(perceived: Perceived, rack_name: str, category_name: str) -> list[int]:
+    """The candidates the dishes of a category seen in a rack stand on (perception puts each
+    on its nearest)."""
+    seen = zip(perceived.observation.dishes, perceived.detections)
+    return [perceived.candidates[od.ref] for od, det in seen
+            if not od.on_counter and od.category == category_name and det.area == rack_name]
+
+
+def _placement_check(before: Perceived, after: Perceived, category_name: str, a: Action,
+                     held_m: float | None) -> tuple[str, str]:
+    """(why the placement failed or '', a note) from what the cameras saw before and after
+    and the fingers' width when they opened over the rack.
+
+    The placed dish is what the cameras see in the rack after and did not see before (the
+    dishes of its category there, by candidate): it must stand within PLACE_SEEN_M of its
+    candidate, so a neighbour seen near the place does not pass for it. A dish not seen at
+    all may be hidden there (behind a bigger dish, under the other rack): it was placed if
+    it was in the hand when the fingers opened."""
+    new = list(_rack_candidates(after, a.rack, category_name))
+    for c in _rack_candidates(before, a.rack, category_name):
+        if c in new:
+            new.remove(c)
+    goal = layout.dish_in_rack_pose_W(layout.candidates(a.rack, category_name)[a.candidate], True)
+    off = [float(np.hypot(*(layout.dish_in_rack_pose_W(layout.candidates(a.rack, category_name)[c], True)[:2]
+                            - goal[:2]))) for c in new]
+    if off and min(off) <= PLACE_SEEN_M:
+        return "", ""
+    if off:
+        return f"the {category_name} is seen in the {a.rack} rack {100 * min(off):.0f} cm from its place", ""
+    if held_m is not None and held_m < HELD_WIDTH_M:
+        return (f"the {category_name} is not seen at its place in the {a.rack} rack and was not in the "
+                f"hand when it opened ({1000 * held_m:.1f} mm between the fingers)"), ""
+    return "", "not seen at its place (hidden from the cameras); it was in the hand until released there"
+
+
 def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int = 60,
                 settle_s: float = SETTLE_S, on_step: Callable[[StepReport], None] | None = None,
                 wall_budget_s: float = 900.0, sim_budget_s: float = 900.0) -> EpisodeReport:
@@ -259,7 +310,9 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
 
     Every step is checked from what a robot measures: a toggle by the dishwasher's joints, a
     pick by the cameras (the dish no longer seen where it was on the counter), a placement by
-    the cameras (the dish seen at its candidate in the rack). A missed pick is retried up to
+    the cameras (the dish seen at its candidate in the rack) or, for a dish they cannot see
+    there, by the fingers (the dish in the hand until they opened, and seen nowhere else in the
+    rack): the episode remembers it in its place for the planner. A missed pick is retried up to
     MAX_GRASP_ATTEMPTS times (its best grasps tried last); a dish the arm cannot move is masked
     for the planner, which goes on with the others. The plant's ground truth is read only for
     the report."""
@@ -270,21 +323,27 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
     report = EpisodeReport()
     attempts = Tries()  # perceived dish or toggle -> failed tries so far
     masks: list[DishMask] = []
+    placed: list[PlacedDish] = []  # in a rack by the placement checks, seen there or not
     wall0 = time.monotonic()
     d.GetInputPort("masked_dishes").FixValue(ctx, masks)
+    d.GetInputPort("placed_dishes").FixValue(ctx, placed)
     simulator.AdvanceTo(ctx.get_time() + settle_s)
 
-    def look(t: int) -> Perceived:
+    def look(t: int) -> tuple[Perceived, Perceived]:
+        """What the cameras see (less the masked dishes), and that with the placed dishes
+        they do not see: what the planner decides on."""
         d.GetInputPort("timestep").FixValue(ctx, [t])
         d.GetInputPort("masked_dishes").FixValue(ctx, list(masks))
-        return without_masked(d.GetOutputPort("observation").Eval(ctx), masks)
+        d.GetInputPort("placed_dishes").FixValue(ctx, list(placed))
+        seen = without_masked(d.GetOutputPort("observation").Eval(ctx), masks)
+        return seen, with_remembered(seen, placed)
 
     for t in range(max_steps):
         if time.monotonic() - wall0 > wall_budget_s or ctx.get_time() > sim_budget_s:
             report.failure = (f"out of time ({time.monotonic() - wall0:.0f} s wall, "
                               f"{ctx.get_time():.0f} s sim)")
             break
-        perceived = look(t)
+        seen, perceived = look(t)
         if state_from_observation(perceived).is_done():
             report.complete = True
             break
@@ -319,7 +378,12 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         was_open = (perceived.observation.door_open if a.target == "door"
                     else perceived.observation.rack_out.get(str(a.target), False))
         parts.controller.set_plan(ctrl_ctx, Plan(waypoints, name))
+        held_m = None  # the fingers' width just before they open over the dish's place
+        t_release = None if a.kind == "toggle" else release_time_s(waypoints)
         try:
+            if t_release is not None:
+                _advance(simulator, t_release)
+                held_m = float(d.GetOutputPort("hand.state").Eval(ctx)[0])
             _advance(simulator, waypoints[-1].t_s + settle_s)
             if a.kind == "toggle" and not has_ground_truth(parts.station):
                 _record_toggle(parts, ctx, perceived, a)
@@ -335,7 +399,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
             dw_after = np.array(d.GetOutputPort("dishwasher.state").Eval(ctx), float)
             why = _measured_toggle_ok(a, dw_after, was_open)
         else:
-            after = look(t)
+            after, _ = look(t)
             if a.kind == "place":
                 cand = layout.candidates(a.rack, od.category)[a.candidate]
                 # For the report: where the candidate is now (a rack the hand nudged while
@@ -344,9 +408,13 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
                 target = rack_target_W(a.rack, cand, out_m)
             if _seen_near(after, od.category, od.pose_W, MASK_RADIUS_M, on_counter=True):
                 why = f"the {od.category} is still seen where it was: the grasp missed"
-            elif target is not None and not _seen_near(  # rack dishes: seen at their candidate
-                    after, od.category, layout.dish_in_rack_pose_W(cand, True), PLACE_SEEN_M, False):
-                why = f"the {od.category} is not seen at its place in the {a.rack} rack"
+            elif a.kind == "place":
+                why, step.note = _placement_check(seen, after, od.category, a, held_m)
+                if not why:
+                    placed.append(PlacedDish(od.category, a.rack, a.candidate))
+            elif held_m is not None and held_m < HELD_WIDTH_M:
+                why = (f"the {od.category} was not in the hand when it opened over the sink "
+                       f"({1000 * held_m:.1f} mm between the fingers)")
             else:
                 why = ""
         if why:
@@ -392,4 +460,6 @@ def print_step(st: StepReport) -> None:
     what = st.primitive if st.ok else f"FAILED: {st.reason}"
     err = f", {1000 * st.error_m:.0f} mm from its candidate" if st.ok and st.error_m is not None else ""
     where = f" -> {st.ended_in}{err}" if st.ended_in else ""
-    print(f"  {st.timestep + 1:2d}. [{st.sim_time_s:6.1f} s sim] {st.action}: {what}{where}", flush=True)
+    note = f" ({st.note})" if st.note else ""
+    print(f"  {st.timestep + 1:2d}. [{st.sim_time_s:6.1f} s sim] {st.action}: {what}{note}{where}",
+          flush=True)

@@ -41,6 +41,7 @@ def add_planner(builder: DiagramBuilder, station, scenario: Scenario, policy: Po
     timestep = builder.ExportInput(planner.GetInputPort("timestep"), "timestep")
     builder.ConnectInput(timestep, perception.tokenizer.GetInputPort("timestep"))
     builder.ExportInput(planner.GetInputPort("masked_dishes"), "masked_dishes")
+    builder.ExportInput(planner.GetInputPort("placed_dishes"), "placed_dishes")
     builder.ExportOutput(planner.GetOutputPort("decision"), "decision")
     builder.ExportOutput(perception.tokenizer.GetOutputPort("observation"), "observation")
     return perception, planner

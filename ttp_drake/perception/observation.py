@@ -131,6 +131,48 @@ def without_masked(p: Perceived, masks: list[DishMask]) -> Perceived:
                      {r: c for r, c in p.candidates.items() if r in refs}, list(p.left_out))
 
 
+@dataclass(frozen=True)
+class PlacedDish:
+    """A dish the arm set down in a rack, its check passed: the episode remembers it there,
+    for the cameras may not see it (a small plate behind a big one, under the other rack)."""
+
+    category: str
+    rack: str
+    candidate: int
+
+
+REMEMBERED = "not seen now: remembered where the arm placed it"
+
+
+def with_remembered(p: Perceived, placed: list[PlacedDish]) -> Perceived:
+    """The observation plus the placed dishes it lacks, at their candidates: per rack and
+    category, as many as were placed less those seen there (a dish seen away from its
+    candidate, fallen over, is that dish seen: none is added for it). Only pulled-out racks,
+    as the observation shows no other. The added dishes' detections have no points."""
+    if not placed:
+        return p
+    seen: dict[tuple[str, str], list[int]] = {}
+    for od, det in zip(p.observation.dishes, p.detections):
+        if not od.on_counter:
+            seen.setdefault((det.area, od.category), []).append(p.candidates[od.ref])
+    next_ref = max([od.ref for od in p.observation.dishes] + [len(p.detections) - 1]) + 1
+    dishes, dets, cands = list(p.observation.dishes), list(p.detections), dict(p.candidates)
+    for (rack, cat) in dict.fromkeys((d.rack, d.category) for d in placed):
+        if not p.observation.rack_out.get(rack, False):
+            continue
+        here = [d.candidate for d in placed if (d.rack, d.category) == (rack, cat)]
+        seen_here = seen.get((rack, cat), [])
+        missing = [c for c in here if c not in seen_here][:max(0, len(here) - len(seen_here))]
+        for c in missing:
+            pose = layout.dish_in_rack_pose_W(layout.candidates(rack, cat)[c], True)
+            dishes.append(ObservedDish(next_ref, cat, pose, False))
+            dets.append(Detection(cat, pose, rack, 0, np.zeros(3), np.zeros(3), pose[:3], REMEMBERED))
+            cands[next_ref] = c
+            next_ref += 1
+    obs = Observation(dishes, p.observation.door_open, dict(p.observation.rack_out))
+    return Perceived(obs, dets, cands, list(p.left_out))
+
+
 def state_from_observation(p: Perceived) -> State:
     """A task-domain state with the observed dishes (ids = refs), for the placement rules."""
     dishes = []

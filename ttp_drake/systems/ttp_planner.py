@@ -5,7 +5,12 @@ from __future__ import annotations
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 
-from ttp_drake.perception.observation import Perceived, state_from_observation, without_masked
+from ttp_drake.perception.observation import (
+    Perceived,
+    state_from_observation,
+    with_remembered,
+    without_masked,
+)
 from ttp_drake.task.policy import Decision, History, Policy, Prompt
 from ttp_drake.task.state import Action
 from ttp_drake.task.tokens import Tokens
@@ -29,7 +34,9 @@ class TtpPlanner(LeafSystem):
 
     ``observation`` is the Tokenizer's output of that name (a `Perceived`); ``timestep`` is
     the decision's index in the episode; ``masked_dishes`` (optional, a list of
-    `DishMask`) the counter dishes the arm could not move, which the planner leaves out. The
+    `DishMask`) the counter dishes the arm could not move, which the planner leaves out;
+    ``placed_dishes`` (optional, a list of `PlacedDish`) the dishes the arm set in a rack,
+    which the planner keeps there when the cameras do not see them. The
     decision (action, chosen tokens and their probabilities) is computed only when
     ``decision`` is evaluated, and cached until an input changes, so the network runs once
     per decision, not per physics step.
@@ -41,6 +48,7 @@ class TtpPlanner(LeafSystem):
         - observation
         - timestep
         - masked_dishes
+        - placed_dishes
         output_ports:
         - decision
     """
@@ -53,10 +61,11 @@ class TtpPlanner(LeafSystem):
             "observation", AbstractValue.Make(Perceived(None, [])))
         self._timestep = self.DeclareVectorInputPort("timestep", 1)
         self._masked = self.DeclareAbstractInputPort("masked_dishes", AbstractValue.Make([]))
+        self._placed = self.DeclareAbstractInputPort("placed_dishes", AbstractValue.Make([]))
         self.DeclareAbstractOutputPort(
             "decision", lambda: AbstractValue.Make(_no_decision()), self._calc_decision,
             prerequisites_of_calc={self._observation.ticket(), self._timestep.ticket(),
-                                   self._masked.ticket()})
+                                   self._masked.ticket(), self._placed.ticket()})
 
     @property
     def prompt(self) -> Prompt:
@@ -65,5 +74,6 @@ class TtpPlanner(LeafSystem):
     def _calc_decision(self, context, output) -> None:
         t = int(self._timestep.Eval(context)[0])
         masks = self._masked.Eval(context) if self._masked.HasValue(context) else []
-        perceived = without_masked(self._observation.Eval(context), masks)
+        placed = self._placed.Eval(context) if self._placed.HasValue(context) else []
+        perceived = with_remembered(without_masked(self._observation.Eval(context), masks), placed)
         output.set_value(decide(self._policy, self._prompt, perceived, t))
