@@ -272,3 +272,36 @@ def test_a_plate_comes_down_over_its_slot_from_above_every_dish_its_rack_may_hol
     lowest = float(np.min(over[0].multiply(pts)[2]))
     assert lowest > floor + P._tallest_in_rack_m() + P.ARRIVE_CLEAR_M - 0.003
     assert min(np.linalg.norm(X.translation() - top.translation()) for X in over) < 0.003  # straight down
+
+
+def test_a_plate_set_down_again_is_lifted_off_what_it_sits_on_moved_across_and_let_go_lower():
+    """`reseat` from a hand stopped 6 cm above its release: up SEAT_LIFT_M from where it
+    stands, across by dy only, straight down to the release shifted by dy, still closed;
+    then the fingers open there."""
+    m = motions.arm_model()
+    cat = "big_plate"
+    pose = _pose([0.30, -0.98, layout.COUNTER_TOP_Z_M + category(cat).half_extents_m[2]])
+    target = rack_target_W("bottom", layout.candidates("bottom", cat)[1], P.RACK_PULL_M)
+    q0 = np.array(motions.panda.HOME_Q)
+    from ttp_drake.closed_loop import release_time_s
+    tries = [(g, v) for g in G.select_grasps(m, cat, pose, q0, top_k=12) for v in P.place_variants(cat)]
+    placed = None
+    while placed is None and tries:  # the first grasp and variant that plans, as the closed loop takes it
+        g, v = tries.pop(0)
+        try:
+            placed = P.pick_and_place(m, q0, 0.0, g, cat, pose, target, v)
+        except P.CannotExecute:
+            pass
+    q_held = next(w.q for w in placed if w.t_s == release_time_s(placed))
+    X_place = motions.tcp_pose(m, q_held)
+    X_stuck = RigidTransform(X_place.rotation(), X_place.translation() + [0, 0, 0.06])
+    q_stuck = motions.solve_ik(m, X_stuck, q_held)
+    plan = P.reseat(m, q_held, q_stuck, 10.0, X_place, -0.008)
+    assert plan[0].t_s == 10.0 and np.allclose(plan[0].q, q_held)
+    closed = [w for w in plan if w.width_m == 0.0]
+    p = np.array([motions.tcp_pose(m, w.q).translation() for w in closed])
+    assert p[:, 2].max() == pytest.approx(X_stuck.translation()[2] + P.SEAT_LIFT_M, abs=0.002)
+    want = X_place.translation() + [0, -0.008, 0]
+    assert np.allclose(p[-1], want, atol=0.002)
+    assert np.allclose(p[:, 0], X_place.translation()[0], atol=0.002)  # never along the slot
+    assert plan[len(closed)].width_m == P.OPEN_M  # let go where it came down

@@ -60,3 +60,29 @@ def test_the_arm_has_a_plan_for_every_expert_action_of_a_bench_scene(tmp_path):
     steps = rep["rows"][0]["steps"]
     assert {s["category"] for s in steps if "category" in s} >= {"small_plate", "big_plate", "small_bowl"}
     assert rep["dish_planned_rate"] == 1.0 and rep["toggle_planned_rate"] == 1.0, rep["failures"]
+
+
+def test_a_carried_dish_keeps_clear_of_the_other_dishes_on_the_counter():
+    """With the other counter dishes bound (`dishes`), a posture whose held plate overlaps one
+    of them is not clear, and the same posture without it is."""
+    from pydrake.math import RigidTransform
+
+    from ttp_drake.manipulation import grasps as G
+    from ttp_drake.scene import motions, panda
+    from ttp_drake.task.categories import category
+
+    cell = reach.Workcell()
+    dw = (layout.DISHWASHER.door_open_rad, 0.0, 0.0)
+    cat = "big_plate"
+    pose = np.array([0.30, -0.98, layout.COUNTER_TOP_Z_M + category(cat).half_extents_m[2], 1, 0, 0, 0])
+    g = G.select_grasps(cell.bind(dw), cat, pose, np.asarray(panda.HOME_Q))[0]
+    X_WO = RigidTransform(pose[:3])
+    X_GO = g.X_WG.inverse() @ X_WO
+    X_lift = RigidTransform(g.X_WG.rotation(), g.X_WG.translation() + [0, 0, 0.15])
+    q = motions.solve_ik(cell.model, X_lift, g.q)
+    held_at = (X_lift @ X_GO).translation()
+    bowl = (held_at + [0.05, 0.0, 0.0], np.array([0.095, 0.095, 0.05]))
+    far = (np.array([0.9, -0.8, 0.5]), np.array([0.095, 0.095, 0.05]))
+    assert cell.bind(dw, dishes=[far]).holding(cat, X_GO).clear(q)
+    assert not cell.bind(dw, dishes=[far, bowl]).holding(cat, X_GO).clear(q)
+    assert cell.bind(dw).holding(cat, X_GO).clear(q)

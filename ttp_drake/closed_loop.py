@@ -27,7 +27,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
 from ttp_drake.manipulation import primitives as P
-from ttp_drake.manipulation.actions import plan_action, rack_target_W
+from ttp_drake.manipulation.actions import action_model, plan_action, rack_target_W
 from ttp_drake.manipulation.reach import Workcell
 from ttp_drake.perception.observation import (
     MASK_RADIUS_M,
@@ -267,6 +267,34 @@ def release_time_s(waypoints: list[motions.Waypoint]) -> float | None:
     return None if opened is None else waypoints[opened - 1].t_s
 
 
+def seat_in_tines(simulator: Simulator, controller: PickPlaceController,
+                  q_measured: Callable[[], np.ndarray], model, plan: list[motions.Waypoint],
+                  category_name: str) -> tuple[list[motions.Waypoint], int]:
+    """At the release of a plate (the simulator there): while the arm's measured hand
+    (`q_measured`) stands more than SEAT_STALL_M above where the plan sent it (the plate on a
+    tine's top), set it down again a little to either side of the release
+    (`primitives.reseat`). (The plan now playing, the number of times it was set down again.)"""
+    ctx = simulator.get_mutable_context()
+    ctrl_ctx = controller.GetMyMutableContextFromRoot(ctx)
+    q_held = next(w.q for w in plan if abs(w.t_s - ctx.get_time()) < 1e-9)
+    X_release = X_goal = motions.tcp_pose(model, q_held)
+    for n, dy_m in enumerate(P.SEAT_SHIFTS_M):
+        q_meas = np.asarray(q_measured(), float)
+        if motions.tcp_pose(model, q_meas).translation()[2] - X_goal.translation()[2] < P.SEAT_STALL_M:
+            return plan, n
+        try:
+            plan = motions.retime(P.reseat(model, q_held, q_meas, ctx.get_time(), X_release, dy_m),
+                                  P.carry_speed_fraction(category_name))
+        except P.CannotExecute:
+            return plan, n
+        controller.set_plan(ctrl_ctx, Plan(plan, "set down again"))
+        t_release = release_time_s(plan)
+        _advance(simulator, t_release)
+        q_held = next(w.q for w in plan if w.t_s == t_release)
+        X_goal = motions.tcp_pose(model, q_held)
+    return plan, len(P.SEAT_SHIFTS_M)
+
+
 def _rack_candidates(perceived: Perceived, rack_name: str, category_name: str) -> list[int]:
     """The candidates the dishes of a category seen in a rack stand on (perception puts each
     on its nearest)."""
@@ -329,6 +357,9 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
     d.GetInputPort("placed_dishes").FixValue(ctx, placed)
     simulator.AdvanceTo(ctx.get_time() + settle_s)
 
+    def measured_q() -> np.ndarray:
+        return d.GetOutputPort("panda.position_measured").Eval(ctx)
+
     def look(t: int) -> tuple[Perceived, Perceived]:
         """What the cameras see (less the masked dishes), and that with the placed dishes
         they do not see: what the planner decides on."""
@@ -358,8 +389,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
             o for o in perceived.observation.dishes if o.ref == int(a.target))
         q = d.GetOutputPort("panda.position_measured").Eval(ctx)
         dw = np.array(d.GetOutputPort("dishwasher.state").Eval(ctx), float)
-        part = None if a.kind != "toggle" else ("door" if a.target == "door" else f"{a.target}_rack")
-        model = cell.bind(dw, hand_may_touch=a.kind == "toggle", moved=part)
+        model = action_model(cell, a, perceived, dw)
         try:
             grasps = None if a.kind == "toggle" else d.GetOutputPort("grasps").Eval(ctx)
             name, waypoints = plan_action(model, a, perceived, q, dw, ctx.get_time(), attempts.get(key, 0),
@@ -383,6 +413,11 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         try:
             if t_release is not None:
                 _advance(simulator, t_release)
+                if a.kind == "place" and od.category in layout.IN_TINES:
+                    waypoints, reseated = seat_in_tines(simulator, parts.controller, measured_q,
+                                                        model, waypoints, od.category)
+                    if reseated:
+                        name += f" (set down again {reseated}x)"
                 held_m = float(d.GetOutputPort("hand.state").Eval(ctx)[0])
             _advance(simulator, waypoints[-1].t_s + settle_s)
             if a.kind == "toggle" and not has_ground_truth(parts.station):

@@ -14,7 +14,9 @@ Per dish, read from the plant's ground truth (what the benchmark measures, not w
 robot knows): `twist_deg`, how far the dish turned in the pads about the closing axis
 between the start of the carry (the hand first turning away from its pick orientation) and
 the end of the descent over its slot, just before the hand opens; `hand_turn_about_axis_rad`,
-how far the hand itself turned about that axis over that span; `error_mm` and `offset_mm`,
+how far the hand itself turned about that axis over that span; `set_down_again` (plates), how
+many times the closed loop's seat check (`closed_loop.seat_in_tines`, on the measured joints)
+set the plate down again because it sat on a tine's top; `error_mm` and `offset_mm`,
 the dish from its candidate pose 1 s after the release; `ended_in` (`closed_loop.where_is`);
 `in_place`: in the rack within IN_PLACE_M of its candidate (a plate standing in its slot
 leans on a tine: 8-21 mm). A slot leaves a big plate about 2 degrees of twist.
@@ -98,7 +100,7 @@ def run_sequence(category_name: str, rack_name: str, dishes: int, yaw_deg: float
     from pydrake.systems.analysis import Simulator
     from pydrake.systems.framework import DiagramBuilder
 
-    from ttp_drake.closed_loop import where_is
+    from ttp_drake.closed_loop import seat_in_tines, where_is
     from ttp_drake.manipulation import grasps as G
     from ttp_drake.manipulation import primitives as P
     from ttp_drake.manipulation.actions import plan_place, rack_target_W
@@ -132,20 +134,26 @@ def run_sequence(category_name: str, rack_name: str, dishes: int, yaw_deg: float
     sim.AdvanceTo(0.5)
     plant = station_plant(station)
     pctx = plant.GetMyContextFromRoot(ctx)
-    model = Workcell().bind(tuple(dw))
+    cell = Workcell()
+    arm = plant.GetModelInstanceByName("panda")
+    hx, hy, _ = category(category_name).half_extents_m
+    half = np.array([max(hx, hy), max(hx, hy), hz])  # as actions.obstacles has a counter dish
     speed = speed_fraction or P.carry_speed_fraction(category_name)
     # The candidates the expert would fill, in its order: each the first still free.
     state = State(dishes=[Dish(i, category_name) for i in range(dishes)], door_open=True,
                   rack_out={r: r == rack_name for r in layout.RACKS})
     rows = []
-    for i, dish in enumerate(station_dishes(station)):
+    dishes = station_dishes(station)
+    for i, dish in enumerate(dishes):
         X_WO = dish_poses(station, ctx)[dish.name]
+        model = cell.bind(tuple(dw), dishes=[(dish_poses(station, ctx)[d.name].translation(), half)
+                                             for d in dishes[i + 1:]])
         pose = np.r_[X_WO.translation(), X_WO.rotation().ToQuaternion().wxyz()]
         cand = state.remaining_candidates(rack_name, category_name)[0]
         state.apply(Action("place", i, rack_name, cand.index))
         target = rack_target_W(rack_name, cand, out_m)
         row = {"category": category_name, "rack": rack_name, "candidate": cand.index, "yaw_deg": yaw_deg}
-        q = plant.GetPositions(pctx, plant.GetModelInstanceByName("panda"))
+        q = plant.GetPositions(pctx, arm)
         try:
             grasps = G.select_grasps(model, category_name, pose, q, top_k=12)
             _, plan = plan_place(model, category_name, pose, target, q, ctx.get_time(), grasps, rack_name)
@@ -162,11 +170,15 @@ def run_sequence(category_name: str, rack_name: str, dishes: int, yaw_deg: float
         while ctx.get_time() < plan[release].t_s - 1e-9:
             sim.AdvanceTo(min(ctx.get_time() + dt_s, plan[release].t_s))
             carry.watch(dt_s)
+        twist = carry.twist_deg()
+        if category_name in layout.IN_TINES:
+            plan, row["set_down_again"] = seat_in_tines(
+                sim, controller, lambda: plant.GetPositions(pctx, arm), model, plan, category_name)
         sim.AdvanceTo(plan[-1].t_s + 1.0)
         p = dish_poses(station, ctx)[dish.name].translation()
         err = float(np.linalg.norm(p - target[:3]))
         ended = where_is(p)
-        rows.append({**row, "outcome": "set_down", "twist_deg": carry.twist_deg(),
+        rows.append({**row, "outcome": "set_down", "twist_deg": twist,
                      "hand_turn_about_axis_rad": carry.hand_turn_rad, "error_mm": 1000.0 * err,
                      "offset_mm": [round(1000.0 * float(v), 1) for v in p - target[:3]], "ended_in": ended,
                      "in_place": bool(ended == rack_name and err < IN_PLACE_M)})

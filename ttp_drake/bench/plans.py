@@ -31,7 +31,7 @@ def plan_scene(cell, seed: int, index: int, dishes: int) -> dict:
     """One scene's row: each expert action, whether the arm has a plan for it, and why not."""
     from ttp_drake.bench.episode import scene_pref
     from ttp_drake.manipulation import primitives as P
-    from ttp_drake.manipulation.actions import plan_action
+    from ttp_drake.manipulation.actions import action_model, plan_action
     from ttp_drake.perception.observation import Perceived
     from ttp_drake.scene import panda
     from ttp_drake.task import layout
@@ -45,11 +45,11 @@ def plan_scene(cell, seed: int, index: int, dishes: int) -> dict:
     while (a := expert_action(state, pref)) is not None:
         dw = np.array([layout.DISHWASHER.door_open_rad if state.door_open else 0.0,
                        *(P.RACK_PULL_M if state.rack_out[r] else 0.0 for r in layout.RACKS)])
-        part = None if a.kind != "toggle" else ("door" if a.target == "door" else f"{a.target}_rack")
-        model = cell.bind(dw, hand_may_touch=a.kind == "toggle", moved=part)
+        perceived = Perceived(observe(state), [])
+        model = action_model(cell, a, perceived, dw)
         t0 = time.monotonic()
         try:
-            plan_action(model, a, Perceived(observe(state), []), np.asarray(panda.HOME_Q), dw, 0.0)
+            plan_action(model, a, perceived, np.asarray(panda.HOME_Q), dw, 0.0)
             why = ""
         except P.CannotExecute as e:
             why = str(e)

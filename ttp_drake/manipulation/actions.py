@@ -27,6 +27,16 @@ def obstacles(perceived: Perceived, ref: int) -> list[tuple[np.ndarray, np.ndarr
     return out
 
 
+def action_model(cell, action: Action, perceived: Perceived, dishwasher_q) -> motions.ArmModel:
+    """The workcell's (`reach.Workcell`) model to plan `action` on: a toggle's hand may touch
+    the door or rack it moves, which the checks leave out; a dish's carry keeps the arm and
+    the dish clear of the other dishes on the counter (`obstacles`)."""
+    if action.kind == "toggle":
+        part = "door" if action.target == "door" else f"{action.target}_rack"
+        return cell.bind(dishwasher_q, hand_may_touch=True, moved=part)
+    return cell.bind(dishwasher_q, dishes=obstacles(perceived, int(action.target)))
+
+
 def rack_target_W(rack_name: str, cand: layout.Candidate, out_m: float) -> np.ndarray:
     """The candidate's pose with the rack `out_m` out (as measured, not as commanded)."""
     pose = layout.dish_in_rack_pose_W(cand, True)

@@ -291,17 +291,53 @@ def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str
         for X_a, X_b in zip(approach, approach[1:]):
             plan += _line(model, X_a, X_b, plan[-1].q, t, t + 1.2, 0.0, "placing")
             t += 1.2
-        plan += [W(t + 0.5, plan[-1].q, OPEN_M), W(t + 0.7, plan[-1].q, OPEN_M)]  # let go
-        t += 0.7
-        back = -X_place.rotation().matrix()[:, 2]  # out along the hand's axis
-        X_off = RigidTransform(X_place.rotation(), X_place.translation() + 0.10 * back)
-        plan += _line(model, X_place, X_off, plan[-1].q, t, t + 0.8, OPEN_M, "backing off")
-        t += 0.8
-        X_up = RigidTransform(X_place.rotation(), X_off.translation() + [0, 0, 0.10])
-        return plan + _line(model, X_off, X_up, plan[-1].q, t, t + 0.6, OPEN_M, "up")
+        return plan + let_go(model, X_place, plan[-1].q, t)
 
     q_above = _ik(model, approach[0], picked[-1].q, "over the target")
     return _first_branch(model, approach[0], q_above, build)
+
+
+def let_go(model, X_place: RigidTransform, q_place, t0_s: float) -> list[motions.Waypoint]:
+    """From the release pose: open the fingers, back off along the hand's axis, then up."""
+    q = np.asarray(q_place, float)
+    plan = [W(t0_s + 0.5, q, OPEN_M), W(t0_s + 0.7, q, OPEN_M)]
+    t = t0_s + 0.7
+    back = -X_place.rotation().matrix()[:, 2]  # out along the hand's axis
+    X_off = RigidTransform(X_place.rotation(), X_place.translation() + 0.10 * back)
+    plan += _line(model, X_place, X_off, plan[-1].q, t, t + 0.8, OPEN_M, "backing off")
+    t += 0.8
+    X_up = RigidTransform(X_place.rotation(), X_off.translation() + [0, 0, 0.10])
+    return plan + _line(model, X_off, X_up, plan[-1].q, t, t + 0.6, OPEN_M, "up")
+
+
+# A plate that comes down on a tine's top instead of between two rows stops the hand above
+# where it was sent: the arm's position control yields (in physics, the second big plate of
+# a bottom-rack slot pair, pinched 45 degrees round its rim, sat 7.6 cm high, 5.5 mm across
+# its 35 mm slot from where the plan put it, and fell over when let go). The closed loop
+# measures that from the arm's joints at the release and sets the plate down again a little
+# to either side (`reseat`) before it lets go.
+SEAT_STALL_M = 0.012  # the hand this much higher than sent at the release: the dish sits on something
+SEAT_SHIFTS_M = (0.008, -0.008)  # across the slot (along y), tried in turn; the slot's play is 4.5 mm
+SEAT_LIFT_M = 0.03
+
+
+def reseat(model, q_held, q_measured, t0_s: float, X_place: RigidTransform, dy_m: float
+           ) -> list[motions.Waypoint]:
+    """The plan that lifts a held dish stuck above its release
+    pose `X_place` by SEAT_LIFT_M from where it is (`q_measured`; the controller holds
+    `q_held`), moves it `dy_m` along y and comes straight down to the shifted release, still
+    closed; then lets go (`let_go`)."""
+    X_now = motions.tcp_pose(model, q_measured)
+    R = X_place.rotation()
+    X_lift = RigidTransform(R, X_now.translation() + [0.0, 0.0, SEAT_LIFT_M])
+    X_shift = RigidTransform(R, [*(X_place.translation()[:2] + [0.0, dy_m]), X_lift.translation()[2]])
+    X_goal = RigidTransform(R, X_place.translation() + [0.0, dy_m, 0.0])
+    plan = [W(t0_s, np.asarray(q_held, float), 0.0)]
+    plan += _line(model, motions.tcp_pose(model, q_held), X_lift, plan[-1].q, t0_s, t0_s + 0.8, 0.0,
+                  "lifting the dish off what it sits on")
+    plan += _line(model, X_lift, X_shift, plan[-1].q, t0_s + 0.8, t0_s + 1.3, 0.0, "across the slot")
+    plan += _line(model, X_shift, X_goal, plan[-1].q, t0_s + 1.3, t0_s + 2.5, 0.0, "down again")
+    return plan + let_go(model, X_goal, plan[-1].q, plan[-1].t_s)
 
 
 # A plate is carried to above every dish its rack may hold before it comes down over its

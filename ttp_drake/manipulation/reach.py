@@ -32,6 +32,7 @@ from ttp_drake.task.scenes import counter_pose
 ENV_PADDING_M = 0.005  # links and hand keep this far from the furniture
 EDGE_STEP_RAD = 0.05
 HELD_GROUP = "held dish"
+COUNTER_DISHES_GROUP = "counter dishes"  # the other dishes, which a carried dish keeps clear of
 HELD_SHRINK_M = 0.01  # the held dish's box, this far inside its bounding box
 COUNTER_PROBES = ("cup", "big_plate")  # the shortest rim and the widest dish
 
@@ -108,24 +109,32 @@ class Workcell:
         self.checker = self._get(False, None)
         self._ctx = plant.CreateDefaultContext()
 
-    def _get(self, hand_may_touch: bool, moved: str | None, held=None):
+    def _get(self, hand_may_touch: bool, moved: str | None, held=None, dishes: tuple = ()):
         key = (hand_may_touch, moved, held is not None)
         if key not in self._checkers:
             self._checkers[key] = self._make_checker(hand_may_touch, moved)
         c = self._checkers[key]
-        if held is not None and self._held.get(key) != held:
+        if held is not None and self._held.get(key) != (held, dishes):
             category_name, X_GO = held
             c.RemoveAllAddedCollisionShapes(HELD_GROUP)
             # The dish's box, a little inside its bounding box: it leaves its rest (a rack's
             # wires, the counter) within the padding.
             size = [2 * max(h - HELD_SHRINK_M, 0.005) for h in category(category_name).half_extents_m]
             c.AddCollisionShapeToBody(HELD_GROUP, self._hand_body, Box(*size), self._X_HT @ X_GO)
-            self._held[key] = held
+            # A plate swung over the counter on its way to the rack knocked a big bowl 23 cm
+            # into another (in physics, episode benchmark scene 19): the cameras then saw the
+            # two as one cluster too large for a dish, and the episode ended with both left.
+            c.RemoveAllAddedCollisionShapes(COUNTER_DISHES_GROUP)
+            for centre, half in dishes:
+                c.AddCollisionShapeToFrame(COUNTER_DISHES_GROUP, self._plant.world_frame(),
+                                           Box(*(2.0 * np.asarray(half, float))), RigidTransform(centre))
+            self._held[key] = (held, dishes)
         return c
 
     def collision_free(self, q_arm, width_m: float, dishwasher_q: Sequence[float],
-                       hand_may_touch: bool = False, moved: str | None = None, held=None) -> bool:
-        c = self._get(hand_may_touch, moved, held)
+                       hand_may_touch: bool = False, moved: str | None = None, held=None,
+                       dishes: tuple = ()) -> bool:
+        c = self._get(hand_may_touch, moved, held, dishes)
         return bool(c.CheckConfigCollisionFree(self._full_q(q_arm, width_m, dishwasher_q)))
 
     def _full_q(self, q_arm, width_m: float, dishwasher_q: Sequence[float]) -> np.ndarray:
@@ -139,12 +148,14 @@ class Workcell:
         return p.GetPositions(ctx).copy()
 
     def edge_free(self, q_a, q_b, width_m: float, dishwasher_q: Sequence[float],
-                  hand_may_touch: bool = False, moved: str | None = None, held=None) -> bool:
+                  hand_may_touch: bool = False, moved: str | None = None, held=None,
+                  dishes: tuple = ()) -> bool:
         """Whether the straight joint move from q_a to q_b keeps clear, checked every
         EDGE_STEP_RAD of the largest joint's travel. A move that starts in contact (the hand
         still at a handle it let go of) may leave it: it must be clear once it is. `held`:
-        (category, X_GO) of a dish in the hand, checked with it."""
-        c = self._get(hand_may_touch, moved, held)
+        (category, X_GO) of a dish in the hand, checked with it and with `dishes` (boxes of
+        the dishes on the counter)."""
+        c = self._get(hand_may_touch, moved, held, dishes)
         q_a, q_b = np.asarray(q_a, float), np.asarray(q_b, float)
         n = max(1, int(np.ceil(np.max(np.abs(q_b - q_a)) / EDGE_STEP_RAD)))
         left = False
@@ -157,12 +168,16 @@ class Workcell:
         return left
 
     def bind(self, dishwasher_q: Sequence[float], hand_may_touch: bool = False,
-             moved: str | None = None, width_m: float = P.OPEN_M) -> motions.ArmModel:
+             moved: str | None = None, width_m: float = P.OPEN_M,
+             dishes: Sequence[tuple[np.ndarray, np.ndarray]] = ()) -> motions.ArmModel:
         """The IK model, its postures and joint moves checked against the kitchen with the
         dishwasher's joints at `dishwasher_q` (the hand `width_m` open); with `hand_may_touch`
         the hand may touch the door and the racks (it grips their handles), the arm may not;
-        `moved` (door, top_rack, bottom_rack) is the part the primitive moves, left out."""
+        `moved` (door, top_rack, bottom_rack) is the part the primitive moves, left out.
+        `dishes`: boxes (centre, half-extents) of the other dishes on the counter, which the
+        arm and the dish it carries keep clear of (`holding`)."""
         dw = tuple(float(v) for v in dishwasher_q[:3])
+        boxes = tuple((tuple(float(v) for v in c), tuple(float(v) for v in h)) for c, h in dishes)
         self.model.clear = lambda q: self.collision_free(q, width_m, dw, hand_may_touch, moved)
         self.model.edge_clear = lambda a, b: self.edge_free(a, b, width_m, dw, hand_may_touch, moved)
         self.model.rebind = lambda door_rad, moved=None: self.bind(
@@ -171,9 +186,10 @@ class Workcell:
         def holding(category_name: str, X_GO: RigidTransform) -> motions.ArmModel:
             held = (category_name, X_GO)
             return replace(self.model, holding=None,
-                           clear=lambda q: self.collision_free(q, width_m, dw, hand_may_touch, moved, held),
+                           clear=lambda q: self.collision_free(q, width_m, dw, hand_may_touch, moved, held,
+                                                               boxes),
                            edge_clear=lambda a, b: self.edge_free(a, b, width_m, dw, hand_may_touch, moved,
-                                                                  held))
+                                                                  held, boxes))
 
         self.model.holding = holding
         return self.model
