@@ -21,6 +21,18 @@ def _pose(xyz, yaw=0.0):
     return np.array([*xyz, *layout.yaw_quaternion(yaw)])
 
 
+def _first_place_plan(m, cat, pose, target, q0):
+    """(plan, grasp, variant): the first grasp and place variant that plans, as the closed
+    loop takes it."""
+    for g in G.select_grasps(m, cat, pose, q0, top_k=12):
+        for v in P.place_variants(cat):
+            try:
+                return P.pick_and_place(m, q0, 0.0, g, cat, pose, target, v), g, v
+            except P.CannotExecute:
+                pass
+    raise AssertionError(f"no plan places the {cat}")
+
+
 def test_pinches_of_a_glass_are_top_down_across_its_wall():
     hx, hy, hz = category("glass").half_extents_m
     pose = _pose([0.45, -0.85, layout.COUNTER_TOP_Z_M + hz])
@@ -254,15 +266,7 @@ def test_a_plate_comes_down_over_its_slot_from_above_every_dish_its_rack_may_hol
     out = P.RACK_PULL_M
     target = rack_target_W("bottom", layout.candidates("bottom", cat)[2], out)
     q0 = np.array(motions.panda.HOME_Q)
-    tries = [(g, v) for g in G.select_grasps(m, cat, pose, q0, top_k=12) for v in P.place_variants(cat)]
-    plan = None
-    while plan is None and tries:  # the first grasp and variant that plans, as the closed loop takes it
-        g, v = tries.pop(0)
-        try:
-            plan = P.pick_and_place(m, q0, 0.0, g, cat, pose, target, v)
-        except P.CannotExecute:
-            pass
-    assert plan is not None
+    plan, g, v = _first_place_plan(m, cat, pose, target, q0)
     X_place, X_OG = P.place_pose(cat, pose, g.X_WG, target, v)
     top = P.place_approach(X_place, X_OG.inverse(), cat, P.PLACE_ABOVE_M)[0] @ X_OG.inverse()
     pts = C.dish_points_O(cat).T
@@ -284,14 +288,7 @@ def test_a_plate_set_down_again_is_lifted_off_what_it_sits_on_moved_across_and_l
     target = rack_target_W("bottom", layout.candidates("bottom", cat)[1], P.RACK_PULL_M)
     q0 = np.array(motions.panda.HOME_Q)
     from ttp_drake.closed_loop import release_time_s
-    tries = [(g, v) for g in G.select_grasps(m, cat, pose, q0, top_k=12) for v in P.place_variants(cat)]
-    placed = None
-    while placed is None and tries:  # the first grasp and variant that plans, as the closed loop takes it
-        g, v = tries.pop(0)
-        try:
-            placed = P.pick_and_place(m, q0, 0.0, g, cat, pose, target, v)
-        except P.CannotExecute:
-            pass
+    placed, _, _ = _first_place_plan(m, cat, pose, target, q0)
     q_held = next(w.q for w in placed if w.t_s == release_time_s(placed))
     X_place = motions.tcp_pose(m, q_held)
     X_stuck = RigidTransform(X_place.rotation(), X_place.translation() + [0, 0, 0.06])
