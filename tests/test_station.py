@@ -14,7 +14,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.sensors import ImageDepth32F, ImageRgba8U
 
 from ttp_drake.scenario import DishSpawn, DishwasherInit, RandomDishes, Scenario, load_scenario
-from ttp_drake.scene import motions
+from ttp_drake.scene import motions, panda
 from ttp_drake.scene.dishes import WALL_M
 from ttp_drake.scene.images import depth_array, depth_to_points_W
 from ttp_drake.station import (
@@ -417,6 +417,8 @@ def test_hand_opens_and_closes_the_door_by_contact():
     assert opened[0] == pytest.approx(d.door_open_rad, abs=0.03), "pushed flat"
     q = station.GetOutputPort("panda.position_measured").Eval(ctx)
     plan = P.close_door(cell.bind(opened, hand_may_touch=True, moved="door"), q, ctx.get_time(), opened[0])
+    # every posture inside a real arm's envelope (its stops less the margin), with room
+    assert P.joint_margin_rad(plan) >= P.DOOR_MARGIN_RAD > panda.JOINT_MARGIN_RAD
     lifted = []
     motions.run_waypoints(sim, station, plan, monitor=lambda c: lifted.append(state.Eval(c)[0]))
     sim.AdvanceTo(ctx.get_time() + 1.0)

@@ -553,11 +553,12 @@ def door_lift_pose(theta_rad: float) -> RigidTransform:
     return X_WDoor(theta_rad) @ RigidTransform(R_DG, _door_bar_D() + [-BAR_GRIP_M, 0, 0])
 
 
-def _pinch_door_bar(model, q_start, t0_s: float, X_grip: RigidTransform) -> list[motions.Waypoint]:
-    """To 10 cm back along the approach of a grip on the door's handle bar (from the home
-    posture's IK branch, on which the door's arc then stays), in, and pinch."""
+def _pinch_door_bar(model, q_start, t0_s: float, X_grip: RigidTransform, seed=panda.HOME_Q
+                    ) -> list[motions.Waypoint]:
+    """To 10 cm back along the approach of a grip on the door's handle bar (on the IK branch
+    nearest `seed`, on which the door's arc then stays), in, and pinch."""
     X_pre = RigidTransform(X_grip.rotation(), X_grip.translation() - 0.10 * X_grip.rotation().matrix()[:, 2])
-    qa = _ik(model, X_pre, panda.HOME_Q, "door handle")
+    qa = _ik(model, X_pre, seed, "door handle")
     plan = [W(t0_s, np.asarray(q_start, float), OPEN_M)]
     _free_move(model, plan, qa, BAR_OPEN_M, what="to the door handle")
     t = plan[-1].t_s
@@ -611,25 +612,36 @@ def open_door(model, q_start, t0_s: float, pull_rad: float = DOOR_PULL_RAD) -> l
 
 DOOR_RELEASE_RAD = 0.80  # the handle grip lifts the door up to here (past it the wrist runs
 # out of range); the front of the hand pushes the rest
-DOOR_PUSH_Z_M = 0.45  # height of the hand's push on the door's outer face
+DOOR_PUSH_INSET_M = 0.04  # the fingertips push this far down the outer face from the top edge
+DOOR_FINGER_M = 0.012  # from the TCP to the fingers' face on the door
+DOOR_FRONT_M = 0.12  # the hand comes down this far off the face before it moves onto it
 DOOR_PUSH_Y_M = -0.15  # on the arm's side of the middle
 DOOR_LIFTED_RAD = 0.05  # a door this close to DOOR_RELEASE_RAD (or more shut) is not lifted first
 DOOR_SHUT_PAST_M = 0.012  # the push ends this far past the shut door's face: the limit holds it
 
 
-def door_push_path(flip: bool = False) -> list[RigidTransform]:
-    """The hand pointing down, in front of the door's outer face, pushing along +x (the front
-    of its palm and fingers on the face) from where the face is at DOOR_RELEASE_RAD to just
-    past shut; `flip`: the hand turned half a turn about its axis (the wrist's other end)."""
+def door_face_point(theta_rad: float, s_m: float, out_m: float, y_m: float = DOOR_PUSH_Y_M) -> np.ndarray:
+    """A point `s_m` up the door from its hinge and `out_m` off its outer face (outwards), the
+    door at `theta_rad` (0 shut, pi/2 open flat: its outer face then faces down)."""
     d = layout.DISHWASHER
-    # Fingers closing along y: the hand's 5 cm side leads along +x.
+    u = np.array([-math.sin(theta_rad), 0.0, math.cos(theta_rad)])  # up the door
+    n = np.array([-math.cos(theta_rad), 0.0, -math.sin(theta_rad)])  # out of its outer face
+    return np.array([d.front_x_m, y_m, d.hinge_z_m]) + s_m * u + (d.door_thickness_m + out_m) * n
+
+
+def door_push_path(flip: bool = False) -> list[RigidTransform]:
+    """The hand pointing down, its fingertips on the door's outer face DOOR_PUSH_INSET_M below
+    its top edge, riding the door's arc from DOOR_RELEASE_RAD to just past shut: first a pose
+    in front of the face, then on it, then along the arc. `flip`: the hand turned half a turn
+    about its axis (the wrist's other end). A push along +x at a fixed height met a door let go
+    at 0.8 rad where its face leans over the hand, which slid up it and left the door open."""
+    d = layout.DISHWASHER
     R = motions.R_WG_DOWN_Y @ RotationMatrix.MakeZRotation(math.pi if flip else 0.0)
-    half_m = 0.03  # from the TCP to the hand's leading face
-    s = (DOOR_PUSH_Z_M - d.hinge_z_m) / math.cos(DOOR_RELEASE_RAD)
-    x_face = d.front_x_m - s * math.sin(DOOR_RELEASE_RAD) - d.door_thickness_m
-    x_shut = d.front_x_m - d.door_thickness_m + DOOR_SHUT_PAST_M
-    return [RigidTransform(R, [x - half_m, DOOR_PUSH_Y_M, DOOR_PUSH_Z_M])
-            for x in (x_face - 0.08, x_face - 0.005, x_shut)]
+    s_m = d.door_length_m - DOOR_PUSH_INSET_M
+    past_rad = DOOR_SHUT_PAST_M / s_m
+    thetas = np.linspace(DOOR_RELEASE_RAD, -past_rad, 9)
+    return ([RigidTransform(R, door_face_point(DOOR_RELEASE_RAD, s_m, DOOR_FINGER_M + DOOR_FRONT_M))]
+            + [RigidTransform(R, door_face_point(float(th), s_m, DOOR_FINGER_M)) for th in thetas])
 
 
 def _ride_door(model, q, t: float, pose, theta_a: float, theta_b: float, n: int, what: str
@@ -646,13 +658,53 @@ def _ride_door(model, q, t: float, pose, theta_a: float, theta_b: float, n: int,
     return out
 
 
+# The door's lift rides one IK branch from the pinch: from the home posture's, joint 1 swung
+# to its stop (-2.897 rad) by the release and stayed there over the door's top edge, which a
+# real arm's envelope refuses (`hardware.envelope`, the stops less JOINT_MARGIN_RAD). So
+# branches are tried, from these seeds, until one keeps every posture of the plan
+# DOOR_MARGIN_RAD inside its joints' ranges: from the door fully open, the reach-back branch
+# (joint 1 near +1.9, the shoulder back) keeps 0.13 rad; from a door left part-way up, some of
+# the fixed random seeds find one (0.12 rad at 1.3 rad, 0.21 at 1.0).
+DOOR_MARGIN_RAD = 2.0 * panda.JOINT_MARGIN_RAD
+DOOR_PINCH_SEEDS = (np.asarray(panda.HOME_Q), np.array([1.9, -1.6, -2.7, -1.1, -0.9, 2.56, -1.25]),
+                    *motions.RESTARTS[1:],
+                    *np.random.default_rng(0).uniform(panda.Q_MIN, panda.Q_MAX, size=(16, 7)))
+
+
+def joint_margin_rad(plan: list[motions.Waypoint]) -> float:
+    """How close the plan comes to a joint's stop."""
+    q = np.array([w.q for w in plan], float)
+    return float(np.min(np.minimum(q - np.asarray(panda.Q_MIN), np.asarray(panda.Q_MAX) - q)))
+
+
 def close_door(model, q_start, t0_s: float, theta_now_rad: float = layout.DISHWASHER.door_open_rad
                ) -> list[motions.Waypoint]:
     """Pinch the handle bar (at the open door's free end) from above and lift the door along its
     arc to DOOR_RELEASE_RAD, let go and go up over its top edge; then down in front of it and
-    push its outer face shut with the front of the hand, just past shut (the hinge's limit
-    stops it), and back off. A door already at the release angle or more shut is only pushed.
-    (The descent in front of the leaning door brushes it; the push shuts it all the same.)"""
+    push its outer face shut with the fingertips along the door's arc (`door_push_path`), just
+    past shut (the hinge's limit stops it), and back off. A door already at the release angle
+    or more shut is only pushed. The first pinch branch (DOOR_PINCH_SEEDS) whose plan keeps DOOR_MARGIN_RAD off every
+    joint's stop, else the one that comes least close."""
+    best, why = None, ""
+    for seed in DOOR_PINCH_SEEDS:
+        try:
+            plan = _close_door(model, q_start, t0_s, theta_now_rad, seed)
+        except CannotExecute as e:
+            why = str(e)
+            continue
+        margin = joint_margin_rad(plan)
+        if margin >= DOOR_MARGIN_RAD:
+            return plan
+        if best is None or margin > best[0]:
+            best = (margin, plan)
+        if float(theta_now_rad) <= DOOR_RELEASE_RAD + DOOR_LIFTED_RAD:
+            break  # only pushed: no pinch to try on other branches
+    if best is None:
+        raise CannotExecute(why)
+    return best[1]
+
+
+def _close_door(model, q_start, t0_s: float, theta_now_rad: float, seed) -> list[motions.Waypoint]:
     theta0, n = float(theta_now_rad), 16
     X_rel = door_lift_pose(DOOR_RELEASE_RAD)
     back = X_rel.rotation().matrix()[:, 2]
@@ -662,7 +714,7 @@ def close_door(model, q_start, t0_s: float, theta_now_rad: float = layout.DISHWA
         # A door already up to the release (a try that stopped there): pushed from where it is.
         plan = [W(t0_s, np.asarray(q_start, float), BAR_OPEN_M)]
     else:
-        plan = _pinch_door_bar(model, q_start, t0_s, door_lift_pose(theta0))
+        plan = _pinch_door_bar(model, q_start, t0_s, door_lift_pose(theta0), seed)
         t = plan[-1].t_s
         q = plan[-1].q
         plan += _ride_door(model, q, t, door_lift_pose, theta0, DOOR_RELEASE_RAD, n, "lifting the door")
@@ -684,20 +736,35 @@ def close_door(model, q_start, t0_s: float, theta_now_rad: float = layout.DISHWA
 
 def _push_door_shut(model, start: motions.Waypoint, X_over: RigidTransform, push: list[RigidTransform]
                     ) -> list[motions.Waypoint]:
-    """From above the door's top edge: in front of it, down, and the push along +x."""
+    """From above the door's top edge: in front of it, down, and the push along +x, on the IK
+    branch the arm is on if it reaches there (a long swing to another, the door let go at
+    DOOR_RELEASE_RAD fell back open), else the home posture's."""
     X_high = RigidTransform(push[0].rotation(), [*push[0].translation()[:2], X_over.translation()[2]])
-    # Low first, then high from there: the descent between them stays on one IK branch.
-    q_low = _ik(model, push[0], panda.HOME_Q, "in front of the door")
-    q_high = _ik(model, X_high, q_low, "in front of the door")
     plan = [start, W(start.t_s + 0.3, start.q, 0.0)]  # close the fingers
+    try:  # on the arm's branch: high, then down from there
+        q_high = motions.solve_ik(model, X_high, start.q)
+        if float(np.max(np.abs(q_high - start.q))) > FAR_RAD:
+            raise motions.IkFailed("on another branch")
+        down = motions.straight_line(model, X_high, push[0], q_high, 0.0, 1.0, 0.0)[1:]
+    except motions.IkFailed:
+        # Low first, then high from there: the descent between them stays on one IK branch.
+        q_low = _ik(model, push[0], panda.HOME_Q, "in front of the door")
+        q_high = _ik(model, X_high, q_low, "in front of the door")
+        down = None
     _free_move(model, plan, q_high, 0.0, what="in front of the door")
     t = plan[-1].t_s
-    plan += _line(model, X_high, push[0], q_high, t, t + 1.0, 0.0, "down in front of the door")
+    if down is not None:
+        plan += [replace(w, t_s=w.t_s + t) for w in down]
+    else:
+        plan += _line(model, X_high, push[0], q_high, t, t + 1.0, 0.0, "down in front of the door")
     t += 1.0
     plan += _line(model, push[0], push[1], plan[-1].q, t, t + 0.6, 0.0, "onto the door")
     t += 0.6
-    plan += _line(model, push[1], push[2], plan[-1].q, t, t + 3.0, 0.0, "pushing the door shut")
-    t += 3.0
-    X_away = RigidTransform(push[2].rotation(), push[2].translation() - [0.10, 0, 0])
-    plan += _line(model, push[2], X_away, plan[-1].q, t + 0.2, t + 1.0, 0.0, "off the door")
+    for X_a, X_b in zip(push[1:], push[2:]):
+        plan += _line(model, X_a, X_b, plan[-1].q, t, t + 0.6, 0.0, "pushing the door shut")
+        t += 0.6
+    plan.append(W(t + 0.8, plan[-1].q, 0.0))  # held shut while the arm catches up with the plan
+    t += 0.8
+    X_away = RigidTransform(push[-1].rotation(), push[-1].translation() - [0.10, 0, 0])
+    plan += _line(model, push[-1], X_away, plan[-1].q, t + 0.2, t + 1.0, 0.0, "off the door")
     return plan[1:]
