@@ -683,8 +683,8 @@ def close_door(model, q_start, t0_s: float, theta_now_rad: float = layout.DISHWA
     arc to DOOR_RELEASE_RAD, let go and go up over its top edge; then down in front of it and
     push its outer face shut with the fingertips along the door's arc (`door_push_path`), just
     past shut (the hinge's limit stops it), and back off. A door already at the release angle
-    or more shut is only pushed. The first pinch branch (DOOR_PINCH_SEEDS) whose plan keeps DOOR_MARGIN_RAD off every
-    joint's stop, else the one that comes least close."""
+    or more shut is only pushed. The first pinch branch (DOOR_PINCH_SEEDS) whose plan keeps
+    DOOR_MARGIN_RAD off every joint's stop, else the one that comes least close."""
     best, why = None, ""
     for seed in DOOR_PINCH_SEEDS:
         try:
