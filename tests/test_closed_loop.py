@@ -169,3 +169,14 @@ def test_a_placement_is_checked_on_the_dish_seen_new_in_the_rack_or_else_on_the_
     assert why == "" and "hidden from the cameras" in note
     why, _ = _placement_check(before, _seen_in_bottom_rack(6), "tray", a, 0.0003)
     assert "was not in the hand when it opened (0.3 mm between the fingers)" in why
+
+
+def test_dishes_the_cameras_cannot_tell_apart_on_the_counter_keep_the_episode_from_complete():
+    from ttp_drake.closed_loop import lumps_on_counter
+    from ttp_drake.perception.objects import DetectionResult
+    from ttp_drake.perception.segmentation import Rejected
+    result = DetectionResult(rejected=[Rejected("counter", 2642, 0.351, "too large (0.351 m > 0.34 m)"),
+                                       Rejected("counter", 6, 0.021, "too few points (6 < 60)"),
+                                       Rejected("bottom", 900, 0.36, "too large (0.360 m > 0.34 m)")])
+    assert [r.points for r in lumps_on_counter(result)] == [2642]
+    assert lumps_on_counter(DetectionResult()) == []

@@ -29,6 +29,7 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 from ttp_drake.manipulation import primitives as P
 from ttp_drake.manipulation.actions import action_model, plan_action, rack_target_W
 from ttp_drake.manipulation.reach import Workcell
+from ttp_drake.perception.objects import DetectionResult
 from ttp_drake.perception.observation import (
     MASK_RADIUS_M,
     DishMask,
@@ -38,6 +39,7 @@ from ttp_drake.perception.observation import (
     with_remembered,
     without_masked,
 )
+from ttp_drake.perception.segmentation import Rejected
 from ttp_drake.planning import add_planner
 from ttp_drake.scenario import Scenario
 from ttp_drake.scene import motions
@@ -267,6 +269,12 @@ def release_time_s(waypoints: list[motions.Waypoint]) -> float | None:
     return None if opened is None else waypoints[opened - 1].t_s
 
 
+def lumps_on_counter(result: DetectionResult) -> list[Rejected]:
+    """Clusters on the counter that the detector rejected as too large for one dish: dishes it
+    could not tell apart (one leaning on another), which the planner does not see."""
+    return [r for r in result.rejected if r.area == "counter" and r.reason.startswith("too large")]
+
+
 def seat_in_tines(simulator: Simulator, controller: PickPlaceController,
                   q_measured: Callable[[], np.ndarray], model, plan: list[motions.Waypoint],
                   category_name: str) -> tuple[list[motions.Waypoint], int]:
@@ -376,6 +384,12 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
             break
         seen, perceived = look(t)
         if state_from_observation(perceived).is_done():
+            seg = parts.perception.segmenter
+            lumps = lumps_on_counter(seg.GetOutputPort("detections").Eval(seg.GetMyContextFromRoot(ctx)))
+            if lumps:  # done by what the cameras tell apart only
+                report.failure = (f"step {t}: no dish seen left, but the cameras see {len(lumps)} "
+                                  f"cluster(s) on the counter too large for one dish ({lumps[0].reason})")
+                break
             report.complete = True
             break
         a = d.GetOutputPort("decision").Eval(ctx).action
