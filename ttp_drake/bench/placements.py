@@ -100,7 +100,7 @@ def run_sequence(category_name: str, rack_name: str, dishes: int, yaw_deg: float
     from pydrake.systems.analysis import Simulator
     from pydrake.systems.framework import DiagramBuilder
 
-    from ttp_drake.closed_loop import seat_in_tines, where_is
+    from ttp_drake.closed_loop import release_time_s, seat_in_tines, where_is
     from ttp_drake.manipulation import grasps as G
     from ttp_drake.manipulation import primitives as P
     from ttp_drake.manipulation.actions import plan_place, rack_target_W
@@ -162,13 +162,13 @@ def run_sequence(category_name: str, rack_name: str, dishes: int, yaw_deg: float
             continue
         plan = motions.retime(plan, speed)
         closed = next(k for k, w in enumerate(plan) if w.width_m < 0.01)
-        release = next(k for k in range(closed, len(plan)) if plan[k].width_m > 0.01) - 1
+        t_release = release_time_s(plan)
         controller.set_plan(controller.GetMyMutableContextFromRoot(ctx), Plan(plan, "place"))
         carry = _Carry(plant, pctx, plant.GetBodyByName("body", plant.GetModelInstanceByName(dish.name)))
         sim.AdvanceTo(plan[closed].t_s)
         dt_s = 0.01
-        while ctx.get_time() < plan[release].t_s - 1e-9:
-            sim.AdvanceTo(min(ctx.get_time() + dt_s, plan[release].t_s))
+        while ctx.get_time() < t_release - 1e-9:
+            sim.AdvanceTo(min(ctx.get_time() + dt_s, t_release))
             carry.watch(dt_s)
         twist = carry.twist_deg()
         if category_name in layout.IN_TINES:

@@ -611,7 +611,7 @@ def open_door(model, q_start, t0_s: float, pull_rad: float = DOOR_PULL_RAD) -> l
 
 
 DOOR_RELEASE_RAD = 0.80  # the handle grip lifts the door up to here (past it the wrist runs
-# out of range); the front of the hand pushes the rest
+# out of range); the fingertips push the rest
 DOOR_PUSH_INSET_M = 0.04  # the fingertips push this far down the outer face from the top edge
 DOOR_FINGER_M = 0.012  # from the TCP to the fingers' face on the door
 DOOR_FRONT_M = 0.12  # the hand comes down this far off the face before it moves onto it
@@ -736,12 +736,12 @@ def _close_door(model, q_start, t0_s: float, theta_now_rad: float, seed) -> list
 
 def _push_door_shut(model, start: motions.Waypoint, X_over: RigidTransform, push: list[RigidTransform]
                     ) -> list[motions.Waypoint]:
-    """From above the door's top edge: in front of it, down, and the push along +x, on the IK
-    branch the arm is on if it reaches there (a long swing to another, the door let go at
-    DOOR_RELEASE_RAD fell back open), else the home posture's."""
+    """From above the door's top edge: in front of it, down, onto its outer face and along
+    its arc to just past shut (`door_push_path`), then back off. In front of the door on the
+    arm's own IK branch when it reaches there and the descent stays on it (a shorter move
+    than a swing to another), else on the home posture's."""
     X_high = RigidTransform(push[0].rotation(), [*push[0].translation()[:2], X_over.translation()[2]])
-    plan = [start, W(start.t_s + 0.3, start.q, 0.0)]  # close the fingers
-    try:  # on the arm's branch: high, then down from there
+    try:
         q_high = motions.solve_ik(model, X_high, start.q)
         if float(np.max(np.abs(q_high - start.q))) > FAR_RAD:
             raise motions.IkFailed("on another branch")
@@ -750,13 +750,11 @@ def _push_door_shut(model, start: motions.Waypoint, X_over: RigidTransform, push
         # Low first, then high from there: the descent between them stays on one IK branch.
         q_low = _ik(model, push[0], panda.HOME_Q, "in front of the door")
         q_high = _ik(model, X_high, q_low, "in front of the door")
-        down = None
+        down = _line(model, X_high, push[0], q_high, 0.0, 1.0, 0.0, "down in front of the door")
+    plan = [start, W(start.t_s + 0.3, start.q, 0.0)]  # close the fingers
     _free_move(model, plan, q_high, 0.0, what="in front of the door")
     t = plan[-1].t_s
-    if down is not None:
-        plan += [replace(w, t_s=w.t_s + t) for w in down]
-    else:
-        plan += _line(model, X_high, push[0], q_high, t, t + 1.0, 0.0, "down in front of the door")
+    plan += [replace(w, t_s=w.t_s + t) for w in down]
     t += 1.0
     plan += _line(model, push[0], push[1], plan[-1].q, t, t + 0.6, 0.0, "onto the door")
     t += 0.6
