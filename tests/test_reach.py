@@ -86,3 +86,20 @@ def test_a_carried_dish_keeps_clear_of_the_other_dishes_on_the_counter():
     assert cell.bind(dw, dishes=[far]).holding(cat, X_GO).clear(q)
     assert not cell.bind(dw, dishes=[far, bowl]).holding(cat, X_GO).clear(q)
     assert cell.bind(dw).holding(cat, X_GO).clear(q)
+
+
+def test_the_empty_hand_reaching_for_a_dish_keeps_clear_of_the_others():
+    """`reaching` checks the empty hand against the bound counter dishes: a posture whose
+    fingers stand in one of them is not clear, the same posture is without it, and a model
+    bound with no dishes has no `reaching` (nothing to keep clear of)."""
+    from ttp_drake.scene import motions, panda
+
+    cell = reach.Workcell()
+    dw = (layout.DISHWASHER.door_open_rad, 0.0, 0.0)
+    q = np.asarray(panda.HOME_Q)
+    p_tcp = motions.tcp_pose(cell.model, q).translation()
+    glass = (p_tcp + [0.0, 0.0, -0.02], np.array([0.04, 0.04, 0.08]))
+    far = (np.array([0.9, -0.8, 0.5]), np.array([0.04, 0.04, 0.08]))
+    assert cell.bind(dw, dishes=[far]).reaching().clear(q)
+    assert not cell.bind(dw, dishes=[far, glass]).reaching().clear(q)
+    assert cell.bind(dw).clear(q) and cell.bind(dw).reaching is None

@@ -246,13 +246,16 @@ def _first_branch(model, X: RigidTransform, q_first, build):
 def _pick(model, q_start, t0_s: float, grasp: Grasp, X_lift: RigidTransform) -> list[motions.Waypoint]:
     """To the pre-grasp (through the home posture when the arm is far from it: a straight joint
     move from a folded pose, after a rack or the door, can sweep the hand through the
-    dishes), straight down, pinch, straight up to X_lift."""
+    dishes), keeping clear of the other counter dishes (`model.reaching`), straight down,
+    pinch, straight up to X_lift."""
+
+    reaching = model.reaching() if model.reaching else model  # clear of the other counter dishes
 
     def build(q_pre):
         plan = [W(t0_s, np.asarray(q_start, float), OPEN_M)]
         if float(np.max(np.abs(q_pre - np.asarray(q_start)))) > FAR_RAD:
-            _free_move(model, plan, panda.HOME_Q, OPEN_M, what="to the home posture")
-        _free_move(model, plan, q_pre, OPEN_M, what="to the pre-grasp")
+            _free_move(reaching, plan, panda.HOME_Q, OPEN_M, what="to the home posture")
+        _free_move(reaching, plan, q_pre, OPEN_M, what="to the pre-grasp")
         t = plan[-1].t_s
         plan += _line(model, grasp.X_WPre, grasp.X_WG, q_pre, t, t + 1.0, OPEN_M, "grasp descent")
         t += 1.0

@@ -110,20 +110,25 @@ class Workcell:
         self._ctx = plant.CreateDefaultContext()
 
     def _get(self, hand_may_touch: bool, moved: str | None, held=None, dishes: tuple = ()):
-        key = (hand_may_touch, moved, held is not None)
+        # A checker per kind of move; the held dish and the counter dishes are shapes added to
+        # the checkers that carry or reach among them, replaced when they change.
+        among = held is not None or bool(dishes)
+        key = (hand_may_touch, moved, held is not None, among)
         if key not in self._checkers:
             self._checkers[key] = self._make_checker(hand_may_touch, moved)
         c = self._checkers[key]
-        if held is not None and self._held.get(key) != (held, dishes):
-            category_name, X_GO = held
+        if among and self._held.get(key) != (held, dishes):
             c.RemoveAllAddedCollisionShapes(HELD_GROUP)
-            # The dish's box, a little inside its bounding box: it leaves its rest (a rack's
-            # wires, the counter) within the padding.
-            size = [2 * max(h - HELD_SHRINK_M, 0.005) for h in category(category_name).half_extents_m]
-            c.AddCollisionShapeToBody(HELD_GROUP, self._hand_body, Box(*size), self._X_HT @ X_GO)
+            if held is not None:
+                category_name, X_GO = held
+                # The dish's box, a little inside its bounding box: it leaves its rest (a
+                # rack's wires, the counter) within the padding.
+                size = [2 * max(h - HELD_SHRINK_M, 0.005) for h in category(category_name).half_extents_m]
+                c.AddCollisionShapeToBody(HELD_GROUP, self._hand_body, Box(*size), self._X_HT @ X_GO)
             # A plate swung over the counter on its way to the rack knocked a big bowl 23 cm
             # into another (in physics, episode benchmark scene 19): the cameras then saw the
             # two as one cluster too large for a dish, and the episode ended with both left.
+            # The empty hand on its way to a glass swept another glass into it (scene 14).
             c.RemoveAllAddedCollisionShapes(COUNTER_DISHES_GROUP)
             for centre, half in dishes:
                 c.AddCollisionShapeToFrame(COUNTER_DISHES_GROUP, self._plant.world_frame(),
@@ -175,7 +180,8 @@ class Workcell:
         the hand may touch the door and the racks (it grips their handles), the arm may not;
         `moved` (door, top_rack, bottom_rack) is the part the primitive moves, left out.
         `dishes`: boxes (centre, half-extents) of the other dishes on the counter, which the
-        arm and the dish it carries keep clear of (`holding`)."""
+        arm and the dish it carries keep clear of (`holding`), and the empty hand on its way
+        to a dish (`reaching`)."""
         dw = tuple(float(v) for v in dishwasher_q[:3])
         boxes = tuple((tuple(float(v) for v in c), tuple(float(v) for v in h)) for c, h in dishes)
         self.model.clear = lambda q: self.collision_free(q, width_m, dw, hand_may_touch, moved)
@@ -183,21 +189,22 @@ class Workcell:
         self.model.rebind = lambda door_rad, moved=None: self.bind(
             (door_rad, *dw[1:]), hand_may_touch, moved, width_m)
 
-        def holding(category_name: str, X_GO: RigidTransform) -> motions.ArmModel:
-            held = (category_name, X_GO)
-            return replace(self.model, holding=None,
+        def among(held) -> motions.ArmModel:
+            return replace(self.model, holding=None, reaching=None,
                            clear=lambda q: self.collision_free(q, width_m, dw, hand_may_touch, moved, held,
                                                                boxes),
                            edge_clear=lambda a, b: self.edge_free(a, b, width_m, dw, hand_may_touch, moved,
                                                                   held, boxes))
 
-        self.model.holding = holding
+        self.model.holding = lambda category_name, X_GO: among((category_name, X_GO))
+        self.model.reaching = (lambda: among(None)) if boxes else None
         return self.model
 
     def solve(self, X_WG: RigidTransform, dishwasher_q, width_m: float = P.OPEN_M,
               seeds: Iterable = (), hand_may_touch: bool = False) -> np.ndarray | None:
         """A collision-free IK solution for the hand at X_WG, or None."""
         self.model.clear = self.model.edge_clear = self.model.rebind = self.model.holding = None
+        self.model.reaching = None
         tried: list[np.ndarray] = []
         for seed in (*seeds, panda.HOME_Q, *motions.RESTARTS):
             try:

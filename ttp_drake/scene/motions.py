@@ -84,6 +84,9 @@ class ArmModel:
     # The same model with `clear` and `edge_clear` also checking a dish of a category held
     # at X_GO (the dish's frame in the hand's TCP frame): for moves that carry it.
     holding: Callable[[str, RigidTransform], ArmModel] | None = None
+    # The same model also keeping the arm and the empty hand clear of the other dishes on
+    # the counter: for the moves that reach for one of them.
+    reaching: Callable[[], ArmModel] | None = None
 
 
 def arm_model() -> ArmModel:
