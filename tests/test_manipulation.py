@@ -302,3 +302,45 @@ def test_a_plate_set_down_again_is_lifted_off_what_it_sits_on_moved_across_and_l
     assert np.allclose(p[-1], want, atol=0.002)
     assert np.allclose(p[:, 0], X_place.translation()[0], atol=0.002)  # never along the slot
     assert plan[len(closed)].width_m == P.OPEN_M  # let go where it came down
+
+
+def test_a_carried_dish_is_kept_upright_on_its_way():
+    """`kept_upright`: a posture or a joint move that tilts the held dish past the bound is not
+    clear; turning the hand about its own axis (the last joint) keeps it upright."""
+    from ttp_drake.scene import panda
+
+    m = motions.arm_model()
+    X_GO = RigidTransform(RotationMatrix.MakeXRotation(math.pi), [0.0, 0.0, 0.05])  # upright, hand down
+    home = np.asarray(panda.HOME_Q, float)
+    assert P.tilt_rad(motions.tcp_pose(m, home) @ X_GO) < math.radians(5)
+    kept = P.kept_upright(m, X_GO, math.radians(30))
+    pitched, turned = home.copy(), home.copy()
+    pitched[5] += 1.2
+    turned[6] -= 1.5
+    assert kept.clear(home) and kept.clear(turned) and kept.edge_clear(home, turned)
+    assert not kept.clear(pitched) and not kept.edge_clear(home, pitched)
+    # back from the pitched posture: tilted at first, refused though it ends upright
+    assert not kept.edge_clear(pitched, home)
+
+
+def test_the_palm_keeps_clear_of_the_dishes_beside_a_place():
+    """`palm_clear`: the palm, 10 cm each side of the TCP across the closing axis, hits a tray
+    standing 12 cm beside the TCP and clears one 16 cm away; a place whose release puts the
+    palm into the tray has no approach; a tilted hand that would sweep its palm into a dish
+    as it backs off along its axis backs off straight up (`back_off_direction`)."""
+    X_down = RigidTransform(RotationMatrix.MakeXRotation(math.pi), [0.5, 0.0, 0.3])
+    near = (np.array([0.5, 0.12, 0.3]), np.array([0.05, 0.03, 0.1]))
+    far = (np.array([0.5, 0.16, 0.3]), np.array([0.05, 0.03, 0.1]))
+    assert not C.palm_clear(X_down, [far, near]) and C.palm_clear(X_down, [far]) and C.palm_clear(X_down, [])
+    X_GO = RigidTransform([0.0, 0.0, 0.03])
+    with pytest.raises(P.CannotExecute, match="beside"):
+        P.place_approach(X_down, X_GO, "small_bowl", 0.1, [near])
+    assert P.place_approach(X_down, X_GO, "small_bowl", 0.1, [far])[-1].IsExactlyEqualTo(X_down)
+    R_tilted = RotationMatrix.MakeXRotation(math.pi) @ RotationMatrix.MakeYRotation(math.pi / 4)
+    X_tilted = RigidTransform(R_tilted, [0.5, 0.0, 0.3])
+    back = -X_tilted.rotation().matrix()[:, 2]
+    assert P.back_off_direction(X_tilted) == pytest.approx(back)
+    palm_after = X_tilted.translation() + 0.10 * back + X_tilted.rotation() @ np.array([0.0, 0.0, -0.069])
+    in_the_way = (palm_after, np.array([0.02, 0.02, 0.02]))
+    assert C.palm_clear(X_tilted, [in_the_way])
+    assert P.back_off_direction(X_tilted, [in_the_way]) == pytest.approx([0.0, 0.0, 1.0])

@@ -32,6 +32,7 @@ def plan_scene(cell, seed: int, index: int, dishes: int) -> dict:
     from ttp_drake.bench.episode import scene_pref
     from ttp_drake.manipulation import primitives as P
     from ttp_drake.manipulation.actions import action_model, plan_action
+    from ttp_drake.perception.objects import Detection
     from ttp_drake.perception.observation import Perceived
     from ttp_drake.scene import panda
     from ttp_drake.task import layout
@@ -45,7 +46,12 @@ def plan_scene(cell, seed: int, index: int, dishes: int) -> dict:
     while (a := expert_action(state, pref)) is not None:
         dw = np.array([layout.DISHWASHER.door_open_rad if state.door_open else 0.0,
                        *(P.RACK_PULL_M if state.rack_out[r] else 0.0 for r in layout.RACKS)])
-        perceived = Perceived(observe(state), [])
+        obs = observe(state)
+        # As the cameras report them: each dish with the area it is seen in (the dishes
+        # in a rack are what a placing hand keeps clear of, `actions.in_rack`).
+        perceived = Perceived(obs, [Detection(od.category, od.pose_W, state.dish(od.ref).location, 0,
+                                              np.zeros(3), np.zeros(3), np.asarray(od.pose_W[:3]))
+                                    for od in obs.dishes])
         model = action_model(cell, a, perceived, dw)
         t0 = time.monotonic()
         try:

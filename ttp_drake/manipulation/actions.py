@@ -6,6 +6,8 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
+from pydrake.common.eigen_geometry import Quaternion
+from pydrake.math import RotationMatrix
 
 from ttp_drake.manipulation import grasps as G
 from ttp_drake.manipulation import primitives as P
@@ -24,6 +26,19 @@ def obstacles(perceived: Perceived, ref: int) -> list[tuple[np.ndarray, np.ndarr
             hx, hy, hz = category(od.category).half_extents_m
             r = max(hx, hy)
             out.append((np.asarray(od.pose_W[:3]), np.array([r, r, hz])))
+    return out
+
+
+def in_rack(perceived: Perceived, rack_name: str) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Boxes (centre, half-extents: the dish's box turned as it is seen, axis-aligned) of the
+    perceived dishes in a rack, for the palm of a hand placing among them."""
+    out = []
+    for od, det in zip(perceived.observation.dishes, perceived.detections):
+        if not od.on_counter and det.area == rack_name:
+            R = RotationMatrix(Quaternion(np.asarray(od.pose_W[3:7], float) /
+                                          np.linalg.norm(od.pose_W[3:7]))).matrix()
+            out.append((np.asarray(od.pose_W[:3], float),
+                        np.abs(R) @ np.asarray(category(od.category).half_extents_m)))
     return out
 
 
@@ -88,18 +103,23 @@ def _plan_action(model: motions.ArmModel, action: Action, perceived: Perceived, 
         return (*plan_sink(model, od.category, od.pose_W, q_now, t0_s, cands), fast)
     cand = layout.candidates(action.rack, od.category)[action.candidate]
     target = rack_target_W(action.rack, cand, {"top": top, "bottom": bottom}[action.rack])
-    return (*plan_place(model, od.category, od.pose_W, target, q_now, t0_s, cands, action.rack),
+    return (*plan_place(model, od.category, od.pose_W, target, q_now, t0_s, cands, action.rack,
+                        in_rack(perceived, action.rack)),
             P.carry_speed_fraction(od.category))
 
 
 def plan_place(model: motions.ArmModel, category_name: str, pose_W, target_W, q_now, t0_s: float,
-               grasps: list[G.Grasp], rack_name: str) -> tuple[str, list[motions.Waypoint]]:
+               grasps: list[G.Grasp], rack_name: str,
+               beside: list[tuple[np.ndarray, np.ndarray]] | None = None
+               ) -> tuple[str, list[motions.Waypoint]]:
     """The first grasp and place variant (`primitives.place_variants`) with a plan that
-    carries the dish from `pose_W` to the rack pose `target_W`; CannotExecute naming why
-    each failed."""
+    carries the dish from `pose_W` to the rack pose `target_W`, the palm clear of the dishes
+    `beside` it (`in_rack`), else the first without that (a place the palm cannot keep clear
+    of its neighbours is still tried); CannotExecute naming why each failed."""
+    passes = [beside, ()] if beside else [()]
     return f"{category_name} to the {rack_name} rack", _first_plan(
-        [lambda g=g, v=v: P.pick_and_place(model, q_now, t0_s, g, category_name, pose_W, target_W, v)
-         for g in grasps for v in P.place_variants(category_name)], len(grasps))
+        [lambda g=g, v=v, b=b: P.pick_and_place(model, q_now, t0_s, g, category_name, pose_W, target_W, v, b)
+         for b in passes for g in grasps for v in P.place_variants(category_name)], len(grasps))
 
 
 def plan_sink(model: motions.ArmModel, category_name: str, pose_W, q_now, t0_s: float,

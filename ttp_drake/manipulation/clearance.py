@@ -26,9 +26,14 @@ def _grid(lo, hi) -> np.ndarray:
     return np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
 
 
+def palm_points_G() -> np.ndarray:
+    """Points on the palm (20 cm across the closing axis) in the TCP frame G."""
+    return _grid((-0.025, -0.10, -0.093), (0.025, 0.10, -0.045))
+
+
 def hand_points_G(width_m: float) -> np.ndarray:
     """Points on the palm and the fingers in the TCP frame G (z: approach, y: closing)."""
-    palm = _grid((-0.025, -0.10, -0.093), (0.025, 0.10, -0.045))
+    palm = palm_points_G()
     fingers = [_grid((-0.01, min(s * width_m / 2, s * (width_m / 2 + 0.02)), -0.05),
                      (0.01, max(s * width_m / 2, s * (width_m / 2 + 0.02)), 0.005)) for s in (-1.0, 1.0)]
     return np.vstack([palm, *fingers])
@@ -51,11 +56,25 @@ def tub_boxes() -> list[tuple[np.ndarray, np.ndarray]]:
     return [(np.asarray(p.xyz), 0.5 * np.asarray(p.size)) for p in tub_parts()]
 
 
-def hits_tub(points_W: np.ndarray, margin_m: float = MARGIN_M) -> bool:
-    for c, h in tub_boxes():
-        if np.any(np.all(np.abs(points_W - c) < h + margin_m, axis=1)):
+def hits_boxes(points_W: np.ndarray, boxes, margin_m: float = MARGIN_M) -> bool:
+    """Whether a point lies within `margin_m` of a box (centre, half-extents; axis-aligned)."""
+    for c, h in boxes:
+        if np.any(np.all(np.abs(points_W - np.asarray(c)) < np.asarray(h) + margin_m, axis=1)):
             return True
     return False
+
+
+def hits_tub(points_W: np.ndarray, margin_m: float = MARGIN_M) -> bool:
+    return hits_boxes(points_W, tub_boxes(), margin_m)
+
+
+def palm_clear(X_WG: RigidTransform, boxes) -> bool:
+    """Whether the palm of the hand at X_WG keeps clear of `boxes`: the dishes beside a place
+    in the rack. The fingers and the dish they hold may come near their neighbours there (the
+    candidates are spaced for them); the palm, 20 cm across, reaches over them: a hand that
+    lowered a small bowl beside a tray standing on edge pushed the tray over with it (in
+    physics, episode benchmark scene 1)."""
+    return not boxes or not hits_boxes(_apply(X_WG, palm_points_G()), boxes)
 
 
 def _apply(X: RigidTransform, p: np.ndarray) -> np.ndarray:

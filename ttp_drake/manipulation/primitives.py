@@ -12,12 +12,13 @@ saying why, so the caller reports it instead of pretending.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
-from ttp_drake.manipulation.clearance import holding_clear
+from ttp_drake.manipulation.clearance import holding_clear, palm_clear
 from ttp_drake.manipulation.grasps import Grasp, yaw_of
 from ttp_drake.manipulation.joint_planner import rrt_connect
 from ttp_drake.scene import motions, panda
@@ -266,19 +267,59 @@ def _pick(model, q_start, t0_s: float, grasp: Grasp, X_lift: RigidTransform) -> 
     return _first_branch(model, grasp.X_WPre, grasp.q_pre, build)
 
 
+# A carried dish tilts no more than this past the more tilted of its two ends (lifted, and
+# let go): a straight joint move between them can turn it upside down halfway. A small bowl
+# so carried 1.2 m high came down still tilted into the rack, pushed it in 8 cm and knocked
+# a tray over (in physics, episode benchmark scene 1).
+CARRY_TILT_SLACK_RAD = math.radians(30.0)
+TILT_STEP_RAD = 0.05  # of the largest joint's travel, between the postures a move's tilt is checked at
+
+
+def tilt_rad(X_WO: RigidTransform) -> float:
+    """The angle of a dish's axis (its frame's z) from the vertical."""
+    return float(np.arccos(np.clip(X_WO.rotation().matrix()[2, 2], -1.0, 1.0)))
+
+
+def kept_upright(model, X_GO: RigidTransform, max_tilt_rad: float):
+    """The model with `clear` and `edge_clear` also keeping the dish held at X_GO (its frame in
+    the hand's TCP frame) within max_tilt_rad of upright (`tilt_rad`), at every posture a
+    joint move passes, checked every TILT_STEP_RAD."""
+    base_clear, base_edge = model.clear, model.edge_clear
+
+    def upright(q) -> bool:
+        return tilt_rad(motions.tcp_pose(model, q) @ X_GO) <= max_tilt_rad
+
+    def clear(q) -> bool:
+        return upright(q) and (base_clear is None or base_clear(q))
+
+    def edge_clear(q_a, q_b) -> bool:
+        q_a, q_b = np.asarray(q_a, float), np.asarray(q_b, float)
+        n = max(1, int(np.ceil(np.max(np.abs(q_b - q_a)) / TILT_STEP_RAD)))
+        if not all(upright((1 - s) * q_a + s * q_b) for s in np.linspace(0.0, 1.0, n + 1)[1:]):
+            return False
+        return base_edge is None or base_edge(q_a, q_b)
+
+    return replace(model, clear=clear, edge_clear=edge_clear, holding=None, reaching=None)
+
+
 def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str, pose_W,
-                   target_W, variant: PlaceVariant = PlaceVariant()) -> list[motions.Waypoint]:
+                   target_W, variant: PlaceVariant = PlaceVariant(),
+                   beside: Sequence[tuple[np.ndarray, np.ndarray]] = ()) -> list[motions.Waypoint]:
     """Approach over the grasp, descend, pinch, lift straight up, carry (turning the dish as
-    `place_X_WO` and `variant` say) over the target, descend to the release, open, back off
-    along the hand's axis."""
+    `place_X_WO` and `variant` say) over the target, descend to the release, open, back off;
+    the palm keeps clear of the dishes `beside` the place (boxes: centre, half-extents) on
+    the way down and back."""
     X_place, X_OG = place_pose(category_name, pose_W, grasp.X_WG, target_W, variant)
     above_m = PLACE_ABOVE_M
     lift_z = max(grasp.X_WG.translation()[2], X_place.translation()[2]) + above_m
     X_lift = RigidTransform(grasp.X_WG.rotation(), [*grasp.X_WG.translation()[:2], lift_z])
-    approach = place_approach(X_place, X_OG.inverse(), category_name, above_m)
+    approach = place_approach(X_place, X_OG.inverse(), category_name, above_m, beside)
     picked = _pick(model, q_start, t0_s, grasp, X_lift)
 
     carrying = model.holding(category_name, X_OG.inverse()) if model.holding else model
+    X_GO = X_OG.inverse()
+    carrying = kept_upright(carrying, X_GO, max(tilt_rad(X_lift @ X_GO), tilt_rad(X_place @ X_GO))
+                            + CARRY_TILT_SLACK_RAD)
 
     def build(q_above):
         plan = list(picked)
@@ -294,18 +335,31 @@ def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str
         for X_a, X_b in zip(approach, approach[1:]):
             plan += _line(model, X_a, X_b, plan[-1].q, t, t + 1.2, 0.0, "placing")
             t += 1.2
-        return plan + let_go(model, X_place, plan[-1].q, t)
+        return plan + let_go(model, X_place, plan[-1].q, t, beside)
 
     q_above = _ik(model, approach[0], picked[-1].q, "over the target")
     return _first_branch(model, approach[0], q_above, build)
 
 
-def let_go(model, X_place: RigidTransform, q_place, t0_s: float) -> list[motions.Waypoint]:
-    """From the release pose: open the fingers, back off along the hand's axis, then up."""
+def back_off_direction(X_place: RigidTransform, beside: Sequence[tuple[np.ndarray, np.ndarray]] = ()
+                       ) -> np.ndarray:
+    """Where the opened hand backs off from a release: out along its axis, or straight up
+    where that axis (a tilted hand) sweeps the palm into a dish `beside` the place."""
+    back = -X_place.rotation().matrix()[:, 2]
+    for d in (back, np.array([0.0, 0.0, 1.0])):
+        if all(palm_clear(RigidTransform(X_place.rotation(), X_place.translation() + u * d), beside)
+               for u in np.linspace(0.0, 0.10, 6)):
+            return d
+    return back
+
+
+def let_go(model, X_place: RigidTransform, q_place, t0_s: float,
+           beside: Sequence[tuple[np.ndarray, np.ndarray]] = ()) -> list[motions.Waypoint]:
+    """From the release pose: open the fingers, back off (`back_off_direction`), then up."""
     q = np.asarray(q_place, float)
     plan = [W(t0_s + 0.5, q, OPEN_M), W(t0_s + 0.7, q, OPEN_M)]
     t = t0_s + 0.7
-    back = -X_place.rotation().matrix()[:, 2]  # out along the hand's axis
+    back = back_off_direction(X_place, beside)
     X_off = RigidTransform(X_place.rotation(), X_place.translation() + 0.10 * back)
     plan += _line(model, X_place, X_off, plan[-1].q, t, t + 0.8, OPEN_M, "backing off")
     t += 0.8
@@ -386,16 +440,19 @@ SLIDE_IN_M = (0.0, 0.06, 0.10)  # straight down, or down in front of the target 
 SLIDE_LIFT_M = 0.03  # above the release, where a dish slides in
 
 
-def place_approach(X_place: RigidTransform, X_GO: RigidTransform, category_name: str, above_m: float
-                   ) -> list[RigidTransform]:
+def place_approach(X_place: RigidTransform, X_GO: RigidTransform, category_name: str, above_m: float,
+                   beside: Sequence[tuple[np.ndarray, np.ndarray]] = ()) -> list[RigidTransform]:
     """Hand poses from above the target down to it that keep the hand and the dish clear of the
     tub: straight down if that is clear, else down in front of the target (towards the robot)
     and in along +x, under the tub's top edge (a pulled-out rack's back row lies close to it).
-    The hand must also open there without touching the tub."""
+    The hand must also open there without touching the tub, and its palm keep clear of the
+    dishes `beside` the place (boxes: centre, half-extents) all the way (`palm_clear`)."""
     p = X_place.translation()
     R = X_place.rotation()
     if not holding_clear(X_place, None, None, OPEN_M):
         raise CannotExecute(f"the hand would hit the dishwasher's tub opening around the {category_name}")
+    if not palm_clear(X_place, beside):
+        raise CannotExecute(f"the hand would hit a dish beside the {category_name}'s place")
     for d, lift in [(d, lift) for d in SLIDE_IN_M for lift in (SLIDE_LIFT_M, 0.0)]:
         # In along +x a little above the release, then down: slid in at the release height,
         # a bowl's foot caught the rack's wires and pushed the rack in.
@@ -405,13 +462,13 @@ def place_approach(X_place: RigidTransform, X_GO: RigidTransform, category_name:
             path = [path[0], X_place]
         elif lift == 0.0:
             path = [*path[:2], X_place]
-        clear = all(holding_clear(RigidTransform(R, (1 - u) * a.translation() + u * b.translation()),
-                                  X_GO, category_name, 0.0)
-                    for a, b in zip(path, path[1:]) for u in np.linspace(0.0, 1.0, 9))
+        poses = [RigidTransform(R, (1 - u) * a.translation() + u * b.translation())
+                 for a, b in zip(path, path[1:]) for u in np.linspace(0.0, 1.0, 9)]
+        clear = all(holding_clear(X, X_GO, category_name, 0.0) and palm_clear(X, beside) for X in poses)
         if clear:
             return path
     raise CannotExecute(f"lowering the {category_name} there, the hand or the dish would hit the "
-                        "dishwasher's tub")
+                        "dishwasher's tub or a dish beside its place")
 
 
 def sink_drop_pose(pose_W, X_WG: RigidTransform) -> RigidTransform:
