@@ -249,8 +249,7 @@ def _pick(model, q_start, t0_s: float, grasp: Grasp, X_lift: RigidTransform) -> 
     move from a folded pose, after a rack or the door, can sweep the hand through the
     dishes), keeping clear of the other counter dishes (`model.reaching`), straight down,
     pinch, straight up to X_lift."""
-
-    reaching = model.reaching() if model.reaching else model  # clear of the other counter dishes
+    reaching = model.reaching() if model.reaching else model
 
     def build(q_pre):
         plan = [W(t0_s, np.asarray(q_start, float), OPEN_M)]
@@ -316,10 +315,9 @@ def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str
     approach = place_approach(X_place, X_OG.inverse(), category_name, above_m, beside)
     picked = _pick(model, q_start, t0_s, grasp, X_lift)
 
-    carrying = model.holding(category_name, X_OG.inverse()) if model.holding else model
     X_GO = X_OG.inverse()
-    carrying = kept_upright(carrying, X_GO, max(tilt_rad(X_lift @ X_GO), tilt_rad(X_place @ X_GO))
-                            + CARRY_TILT_SLACK_RAD)
+    carrying = kept_upright(model.holding(category_name, X_GO) if model.holding else model, X_GO,
+                            max(tilt_rad(X_lift @ X_GO), tilt_rad(X_place @ X_GO)) + CARRY_TILT_SLACK_RAD)
 
     def build(q_above):
         plan = list(picked)
