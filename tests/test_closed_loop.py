@@ -154,27 +154,27 @@ def _seen_in_bottom_rack(*trays_at):
 
 
 def test_a_placement_is_checked_on_the_dish_seen_new_in_the_rack_or_else_on_the_fingers():
-    from ttp_drake.closed_loop import _placement_check
+    from ttp_drake.step_checks import placement_check
     from ttp_drake.task.state import Action
     before = _seen_in_bottom_rack(6)
     a = Action("place", 1, "bottom", 7)
     # seen at its place: passes
-    assert _placement_check(before, _seen_in_bottom_rack(6, 7), "tray", a, 0.004) == ("", "")
+    assert placement_check(before, _seen_in_bottom_rack(6, 7), "tray", a, 0.004) == ("", "")
     # seen in the rack, far from its place: fails with the distance
-    why, _ = _placement_check(before, _seen_in_bottom_rack(6, 2), "tray", a, 0.004)
+    why, _ = placement_check(before, _seen_in_bottom_rack(6, 2), "tray", a, 0.004)
     assert why == "the tray is seen in the bottom rack 18 cm from its place"
     # the neighbour seen near the place before does not pass for the new dish; not seen at
     # all, it was placed if the fingers held it until they opened
-    why, note = _placement_check(before, _seen_in_bottom_rack(6), "tray", a, 0.004)
+    why, note = placement_check(before, _seen_in_bottom_rack(6), "tray", a, 0.004)
     assert why == "" and "hidden from the cameras" in note
-    why, _ = _placement_check(before, _seen_in_bottom_rack(6), "tray", a, 0.0003)
+    why, _ = placement_check(before, _seen_in_bottom_rack(6), "tray", a, 0.0003)
     assert "was not in the hand when it opened (0.3 mm between the fingers)" in why
 
 
 def test_dishes_the_cameras_cannot_tell_apart_on_the_counter_keep_the_episode_from_complete():
-    from ttp_drake.closed_loop import lumps_on_counter
     from ttp_drake.perception.objects import DetectionResult
     from ttp_drake.perception.segmentation import Rejected
+    from ttp_drake.step_checks import lumps_on_counter
     result = DetectionResult(rejected=[Rejected("counter", 2642, 0.351, "too large (0.351 m > 0.34 m)"),
                                        Rejected("counter", 6, 0.021, "too few points (6 < 60)"),
                                        Rejected("bottom", 900, 0.36, "too large (0.360 m > 0.34 m)")])

@@ -29,7 +29,6 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 from ttp_drake.manipulation import primitives as P
 from ttp_drake.manipulation.actions import action_model, plan_action, rack_target_W
 from ttp_drake.manipulation.reach import Workcell
-from ttp_drake.perception.objects import DetectionResult
 from ttp_drake.perception.observation import (
     MASK_RADIUS_M,
     DishMask,
@@ -39,11 +38,19 @@ from ttp_drake.perception.observation import (
     with_remembered,
     without_masked,
 )
-from ttp_drake.perception.segmentation import Rejected
 from ttp_drake.planning import add_planner
 from ttp_drake.scenario import Scenario
 from ttp_drake.scene import motions
 from ttp_drake.station import MakeStation, dish_poses, station_dishes
+from ttp_drake.step_checks import (
+    DOOR_TOLERANCE_RAD,
+    HELD_WIDTH_M,
+    SLIDE_TOLERANCE_M,
+    lumps_on_counter,
+    placement_check,
+    seen_near,
+    toggle_check,
+)
 from ttp_drake.systems.grasp_selector import GraspSelectorSystem
 from ttp_drake.systems.perception import PerceptionSystems
 from ttp_drake.systems.pick_place_controller import PickPlaceController, Plan
@@ -53,6 +60,8 @@ from ttp_drake.task.policy import Policy, Prompt
 from ttp_drake.task.state import Action, InfeasibleAction
 
 SETTLE_S = 0.5  # simulated after each primitive, before the cameras look again
+MAX_GRASP_ATTEMPTS = 3  # a dish still seen where it was after this many picks is left out
+MAX_TOGGLE_ATTEMPTS = 3  # a door or rack that did not move after this many tries ends the episode
 
 
 @dataclass
@@ -156,8 +165,6 @@ def _advance(simulator: Simulator, t_s: float) -> None:
 
 
 RACK_STROKES = 3  # a slide whose grip slipped is finished by gripping the handle again
-SLIDE_TOLERANCE_M = 0.02
-
 
 def _finish_slide(parts: ClosedLoopDiagram, simulator: Simulator, cell: Workcell, rack_name: str,
                   name: str, settle_s: float) -> str:
@@ -229,36 +236,6 @@ def _dish_at(parts: ClosedLoopDiagram, ctx, perceived: Perceived, a: Action) -> 
                key=lambda n: float(np.linalg.norm(truth[n].translation() - od.pose_W[:3])))
 
 
-MAX_GRASP_ATTEMPTS = 3  # a dish still seen where it was after this many picks is left out
-MAX_TOGGLE_ATTEMPTS = 3  # a door or rack that did not move after this many tries ends the episode
-DOOR_TOLERANCE_RAD = 0.15
-PLACE_SEEN_M = 0.06  # a placed dish must be seen this close to its candidate
-
-
-def _measured_toggle_ok(a: Action, dw: np.ndarray, was_open: bool) -> str:
-    """'' when the door or rack is where the toggle was for (the dishwasher's measured joints),
-    else why not."""
-    if a.target == "door":
-        goal = 0.0 if was_open else layout.DISHWASHER.door_open_rad
-        if abs(float(dw[0]) - goal) <= DOOR_TOLERANCE_RAD:
-            return ""
-        return f"the door is at {np.degrees(float(dw[0])):.0f} deg, not {np.degrees(goal):.0f} deg"
-    i = 1 if a.target == "top" else 2
-    goal = 0.0 if was_open else P.RACK_PULL_M
-    if abs(float(dw[i]) - goal) <= SLIDE_TOLERANCE_M:
-        return ""
-    return f"the {a.target} rack is {float(dw[i]):.2f} m out, not {goal:.2f} m"
-
-
-def _seen_near(perceived: Perceived, category_name: str, p_W, radius_m: float, on_counter: bool) -> bool:
-    return any(od.category == category_name and od.on_counter == on_counter
-               and float(np.linalg.norm(np.asarray(od.pose_W[:2]) - np.asarray(p_W[:2]))) <= radius_m
-               for od in perceived.observation.dishes)
-
-
-HELD_WIDTH_M = 0.002  # closed fingers at least this far apart hold something (a dish's wall: 4 mm)
-
-
 def release_time_s(waypoints: list[motions.Waypoint]) -> float | None:
     """When a plan that closes the fingers opens them again (its last closed waypoint), or
     None for a plan that never closes them and opens them after."""
@@ -267,12 +244,6 @@ def release_time_s(waypoints: list[motions.Waypoint]) -> float | None:
         return None
     opened = next((k for k in range(closed, len(waypoints)) if waypoints[k].width_m > 0.01), None)
     return None if opened is None else waypoints[opened - 1].t_s
-
-
-def lumps_on_counter(result: DetectionResult) -> list[Rejected]:
-    """Clusters on the counter that the detector rejected as too large for one dish: dishes it
-    could not tell apart (one leaning on another), which the planner does not see."""
-    return [r for r in result.rejected if r.area == "counter" and r.reason.startswith("too large")]
 
 
 def seat_in_tines(simulator: Simulator, controller: PickPlaceController,
@@ -301,41 +272,6 @@ def seat_in_tines(simulator: Simulator, controller: PickPlaceController,
         q_held = next(w.q for w in plan if w.t_s == t_release)
         X_goal = motions.tcp_pose(model, q_held)
     return plan, len(P.SEAT_SHIFTS_M)
-
-
-def _rack_candidates(perceived: Perceived, rack_name: str, category_name: str) -> list[int]:
-    """The candidates the dishes of a category seen in a rack stand on (perception puts each
-    on its nearest)."""
-    seen = zip(perceived.observation.dishes, perceived.detections)
-    return [perceived.candidates[od.ref] for od, det in seen
-            if not od.on_counter and od.category == category_name and det.area == rack_name]
-
-
-def _placement_check(before: Perceived, after: Perceived, category_name: str, a: Action,
-                     held_m: float | None) -> tuple[str, str]:
-    """(why the placement failed or '', a note) from what the cameras saw before and after
-    and the fingers' width when they opened over the rack.
-
-    The placed dish is what the cameras see in the rack after and did not see before (the
-    dishes of its category there, by candidate): it must stand within PLACE_SEEN_M of its
-    candidate, so a neighbour seen near the place does not pass for it. A dish not seen at
-    all may be hidden there (behind a bigger dish, under the other rack): it was placed if
-    it was in the hand when the fingers opened."""
-    new = list(_rack_candidates(after, a.rack, category_name))
-    for c in _rack_candidates(before, a.rack, category_name):
-        if c in new:
-            new.remove(c)
-    goal = layout.dish_in_rack_pose_W(layout.candidates(a.rack, category_name)[a.candidate], True)
-    off = [float(np.hypot(*(layout.dish_in_rack_pose_W(layout.candidates(a.rack, category_name)[c], True)[:2]
-                            - goal[:2]))) for c in new]
-    if off and min(off) <= PLACE_SEEN_M:
-        return "", ""
-    if off:
-        return f"the {category_name} is seen in the {a.rack} rack {100 * min(off):.0f} cm from its place", ""
-    if held_m is not None and held_m < HELD_WIDTH_M:
-        return (f"the {category_name} is not seen at its place in the {a.rack} rack and was not in the "
-                f"hand when it opened ({1000 * held_m:.1f} mm between the fingers)"), ""
-    return "", "not seen at its place (hidden from the cameras); it was in the hand until released there"
 
 
 def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int = 60,
@@ -446,7 +382,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         target = None
         if a.kind == "toggle":
             dw_after = np.array(d.GetOutputPort("dishwasher.state").Eval(ctx), float)
-            why = _measured_toggle_ok(a, dw_after, was_open)
+            why = toggle_check(a, dw_after, was_open)
         else:
             after, _ = look(t)
             if a.kind == "place":
@@ -455,10 +391,10 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
                 # placing took its dishes with it), from the slide measured after the step.
                 out_m = float(d.GetOutputPort("dishwasher.state").Eval(ctx)[1 if a.rack == "top" else 2])
                 target = rack_target_W(a.rack, cand, out_m)
-            if _seen_near(after, od.category, od.pose_W, MASK_RADIUS_M, on_counter=True):
+            if seen_near(after, od.category, od.pose_W, MASK_RADIUS_M, on_counter=True):
                 why = f"the {od.category} is still seen where it was: the grasp missed"
             elif a.kind == "place":
-                why, step.note = _placement_check(seen, after, od.category, a, held_m)
+                why, step.note = placement_check(seen, after, od.category, a, held_m)
                 if not why:
                     placed.append(PlacedDish(od.category, a.rack, a.candidate))
             elif held_m is not None and held_m < HELD_WIDTH_M:

@@ -1,0 +1,87 @@
+"""Whether a step of the episode did what it was for, from what a robot measures.
+
+The door and the racks by the dishwasher's joints; a pick by the cameras (the dish no longer
+seen where it was on the counter); a placement by the cameras (the dish seen new at its
+candidate in the rack) or, for a dish they cannot see there, by the fingers (the dish in the
+hand until they opened). The closed loop (`closed_loop.run_episode`) turns a failed check
+into a failed step with its cause; none of these reads the plant's ground truth.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ttp_drake.manipulation import primitives as P
+from ttp_drake.perception.objects import DetectionResult
+from ttp_drake.perception.observation import Perceived
+from ttp_drake.perception.segmentation import Rejected
+from ttp_drake.task import layout
+from ttp_drake.task.state import Action
+
+DOOR_TOLERANCE_RAD = 0.15
+SLIDE_TOLERANCE_M = 0.02
+PLACE_SEEN_M = 0.06  # a placed dish must be seen this close to its candidate
+HELD_WIDTH_M = 0.002  # closed fingers at least this far apart hold something (a dish's wall: 4 mm)
+
+
+def toggle_check(a: Action, dw: np.ndarray, was_open: bool) -> str:
+    """'' when the door or rack is where the toggle was for (the dishwasher's measured joints
+    `dw`: door, top and bottom rack), else why not."""
+    if a.target == "door":
+        goal = 0.0 if was_open else layout.DISHWASHER.door_open_rad
+        if abs(float(dw[0]) - goal) <= DOOR_TOLERANCE_RAD:
+            return ""
+        return f"the door is at {np.degrees(float(dw[0])):.0f} deg, not {np.degrees(goal):.0f} deg"
+    i = 1 if a.target == "top" else 2
+    goal = 0.0 if was_open else P.RACK_PULL_M
+    if abs(float(dw[i]) - goal) <= SLIDE_TOLERANCE_M:
+        return ""
+    return f"the {a.target} rack is {float(dw[i]):.2f} m out, not {goal:.2f} m"
+
+
+def seen_near(perceived: Perceived, category_name: str, p_W, radius_m: float, on_counter: bool) -> bool:
+    """Whether a dish of the category is seen within radius_m of p_W (on the counter, or not)."""
+    return any(od.category == category_name and od.on_counter == on_counter
+               and float(np.linalg.norm(np.asarray(od.pose_W[:2]) - np.asarray(p_W[:2]))) <= radius_m
+               for od in perceived.observation.dishes)
+
+
+def lumps_on_counter(result: DetectionResult) -> list[Rejected]:
+    """Clusters on the counter that the detector rejected as too large for one dish: dishes it
+    could not tell apart (one leaning on another), which the planner does not see."""
+    return [r for r in result.rejected if r.area == "counter" and r.reason.startswith("too large")]
+
+
+def rack_candidates(perceived: Perceived, rack_name: str, category_name: str) -> list[int]:
+    """The candidates the dishes of a category seen in a rack stand on (perception puts each
+    on its nearest)."""
+    seen = zip(perceived.observation.dishes, perceived.detections)
+    return [perceived.candidates[od.ref] for od, det in seen
+            if not od.on_counter and od.category == category_name and det.area == rack_name]
+
+
+def placement_check(before: Perceived, after: Perceived, category_name: str, a: Action,
+                    held_m: float | None) -> tuple[str, str]:
+    """(why the placement failed or '', a note) from what the cameras saw before and after
+    and the fingers' width when they opened over the rack.
+
+    The placed dish is what the cameras see in the rack after and did not see before (the
+    dishes of its category there, by candidate): it must stand within PLACE_SEEN_M of its
+    candidate, so a neighbour seen near the place does not pass for it. A dish not seen at
+    all may be hidden there (behind a bigger dish, under the other rack): it was placed if
+    it was in the hand when the fingers opened."""
+    new = list(rack_candidates(after, a.rack, category_name))
+    for c in rack_candidates(before, a.rack, category_name):
+        if c in new:
+            new.remove(c)
+    goal = layout.dish_in_rack_pose_W(layout.candidates(a.rack, category_name)[a.candidate], True)
+    off = [float(np.hypot(*(layout.dish_in_rack_pose_W(layout.candidates(a.rack, category_name)[c], True)[:2]
+                            - goal[:2]))) for c in new]
+    if off and min(off) <= PLACE_SEEN_M:
+        return "", ""
+    if off:
+        return f"the {category_name} is seen in the {a.rack} rack {100 * min(off):.0f} cm from its place", ""
+    if held_m is not None and held_m < HELD_WIDTH_M:
+        return (f"the {category_name} is not seen at its place in the {a.rack} rack and was not in the "
+                f"hand when it opened ({1000 * held_m:.1f} mm between the fingers)"), ""
+    return "", "not seen at its place (hidden from the cameras); it was in the hand until released there"
