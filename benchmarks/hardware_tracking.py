@@ -2,7 +2,7 @@
 
 Streams a pick-and-place of a cup, the door's opening and the top rack's pull-out
 (`ttp_drake.hardware.tracking.closed_loop_plans`, planned from the home posture as in an
-episode) through `PickPlaceController` into the hardware station, franky-sim on 127.0.0.1 in
+episode) through `PlanPlayer` into the hardware station, franky-sim on 127.0.0.1 in
 a process of its own, at the full dynamics factor (the plans move joints at up to 1.5 rad/s),
 and reports per plan the largest joint error of the measured position against the plan at the
 same instant and against the plan the driver's preview (30 ms) before, which joint and when,

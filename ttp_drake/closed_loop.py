@@ -1,7 +1,7 @@
 """The closed loop: cameras -> perception -> TTP decision -> grasp -> arm primitive -> physics.
 
 `MakeClosedLoopDiagram` wires the whole diagram of docs/design.md §1: station ->
-PointCloudFusion -> ObjectSegmenter -> Tokenizer -> TtpPlanner, and PickPlaceController ->
+PointCloudFusion -> ObjectSegmenter -> Tokenizer -> TtpPlanner, and PlanPlayer ->
 the station's `panda.position` / `hand.position`. `run_episode` drives it one decision at a
 time: it reads the planner's decision on what the cameras see now, turns it into an arm
 primitive (`ttp_drake.manipulation`) from the perceived dish and the dishwasher's measured
@@ -53,7 +53,7 @@ from ttp_drake.step_checks import (
 )
 from ttp_drake.systems.grasp_selector import GraspSelectorSystem
 from ttp_drake.systems.perception import PerceptionSystems
-from ttp_drake.systems.pick_place_controller import PickPlaceController, Plan
+from ttp_drake.systems.plan_player import Plan, PlanPlayer
 from ttp_drake.systems.ttp_planner import TtpPlanner
 from ttp_drake.task import layout
 from ttp_drake.task.policy import Policy, Prompt
@@ -71,7 +71,7 @@ class ClosedLoopDiagram:
     perception: PerceptionSystems
     planner: TtpPlanner
     grasps: GraspSelectorSystem
-    controller: PickPlaceController
+    controller: PlanPlayer
     workcell: Workcell  # the arm's IK and its collision checks against the kitchen
 
 
@@ -92,7 +92,7 @@ def MakeClosedLoopDiagram(scenario: Scenario, policy: Policy, prompt: Prompt, me
     for name in ("dishwasher.state", "panda.position_measured"):
         builder.Connect(station.GetOutputPort(name), grasps.GetInputPort(name))
     builder.ExportOutput(grasps.GetOutputPort("grasps"), "grasps")
-    controller = builder.AddSystem(PickPlaceController(scenario.panda.q0, scenario.panda.hand_width0_m))
+    controller = builder.AddSystem(PlanPlayer(scenario.panda.q0, scenario.panda.hand_width0_m))
     for name in ("panda.position", "hand.position"):
         builder.Connect(controller.GetOutputPort(name), station.GetInputPort(name))
     for name in ("dishwasher.state", "panda.position_measured", "hand.state"):  # both kinds of station
@@ -246,7 +246,7 @@ def release_time_s(waypoints: list[motions.Waypoint]) -> float | None:
     return None if opened is None else waypoints[opened - 1].t_s
 
 
-def seat_in_tines(simulator: Simulator, controller: PickPlaceController,
+def seat_in_tines(simulator: Simulator, controller: PlanPlayer,
                   q_measured: Callable[[], np.ndarray], model, plan: list[motions.Waypoint],
                   category_name: str) -> tuple[list[motions.Waypoint], int]:
     """At the release of a plate (the simulator there): while the arm's measured hand

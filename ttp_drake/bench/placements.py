@@ -8,7 +8,7 @@ has the ones before it as neighbours). Each is planned by the closed loop's own 
 (`manipulation.actions.plan_place`, the category pinches on the dish's true pose: this
 benchmark isolates carrying and setting down from perception), retimed to the closed loop's
 carry speed (`primitives.carry_speed_fraction`, or `--speed-fraction`) and played by its own plan player
-(`PickPlaceController`); the dishes move by contact only.
+(`PlanPlayer`); the dishes move by contact only.
 
 Per dish, read from the plant's ground truth (what the benchmark measures, not what the
 robot knows): `twist_deg`, how far the dish turned in the pads about the closing axis
@@ -108,7 +108,7 @@ def run_sequence(category_name: str, rack_name: str, dishes: int, yaw_deg: float
     from ttp_drake.scenario import DishSpawn, DishwasherInit, Scenario
     from ttp_drake.scene import motions
     from ttp_drake.station import MakeStation, dish_poses, station_dishes, station_plant
-    from ttp_drake.systems.pick_place_controller import PickPlaceController, Plan
+    from ttp_drake.systems.plan_player import Plan, PlanPlayer
     from ttp_drake.task import layout
     from ttp_drake.task.categories import category
     from ttp_drake.task.state import Action, Dish, State
@@ -126,7 +126,7 @@ def run_sequence(category_name: str, rack_name: str, dishes: int, yaw_deg: float
     scenario = Scenario(dishes=spawns, dishwasher=DishwasherInit(dw[0], dw[1], dw[2]))
     builder = DiagramBuilder()
     station = builder.AddSystem(MakeStation(scenario))
-    controller = builder.AddSystem(PickPlaceController(scenario.panda.q0, scenario.panda.hand_width0_m))
+    controller = builder.AddSystem(PlanPlayer(scenario.panda.q0, scenario.panda.hand_width0_m))
     for port in ("panda.position", "hand.position"):
         builder.Connect(controller.GetOutputPort(port), station.GetInputPort(port))
     sim = Simulator(builder.Build())

@@ -1,5 +1,5 @@
 """How closely the real-arm driver follows the closed loop's own plans: a plan streamed by
-`PickPlaceController` through the hardware station, the arm's measured joints compared with
+`PlanPlayer` through the hardware station, the arm's measured joints compared with
 the plan at every period of the diagram.
 
 The plans are the closed loop's primitives (`ttp_drake.manipulation.primitives`) planned from
@@ -75,11 +75,11 @@ def track(scenario, robot, gripper, name: str, waypoints: list[motions.Waypoint]
 
     from ttp_drake.hardware.franka import STREAM_PREVIEW_S
     from ttp_drake.hardware.station import MakeHardwareStation, arm_driver
-    from ttp_drake.systems.pick_place_controller import PickPlaceController, Plan
+    from ttp_drake.systems.plan_player import Plan, PlanPlayer
 
     builder = DiagramBuilder()
     station = builder.AddSystem(MakeHardwareStation(scenario, robot, gripper, []))
-    ctrl = builder.AddSystem(PickPlaceController(waypoints[0].q, waypoints[0].width_m))
+    ctrl = builder.AddSystem(PlanPlayer(waypoints[0].q, waypoints[0].width_m))
     for port in ("panda.position", "hand.position"):
         builder.Connect(ctrl.GetOutputPort(port), station.GetInputPort(port))
     diagram = builder.Build()

@@ -1,2 +1,2 @@
 """Grasp candidates and the arm's primitives (plain functions; the LeafSystem that plays them
-is `ttp_drake.systems.pick_place_controller`)."""
+is `ttp_drake.systems.plan_player`)."""

@@ -3,7 +3,7 @@ rack by its handle, open the door by its handle.
 
 Each primitive is a plain function from where the arm is (`q_start`, at `t0_s`) and what
 perception and the dishwasher's joints say to a list of `motions.Waypoint`s (the joints and
-hand width to reach at each time) that `PickPlaceController` plays. Cartesian segments that
+hand width to reach at each time) that `PlanPlayer` plays. Cartesian segments that
 must stay straight (descents, lifts, pulls) are dense IK paths; free moves are rest-to-rest
 smoothsteps between IK solutions. A primitive the arm cannot do raises `CannotExecute`
 saying why, so the caller reports it instead of pretending.

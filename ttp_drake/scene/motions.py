@@ -3,7 +3,7 @@
 The IK runs on a small plant holding only the arm and the hand, built from the same model
 files and welds as the station, so its joint angles drive the station's `panda.position`.
 The manipulation primitives (`ttp_drake.manipulation.primitives`: approach, pinch, place,
-door and rack strokes) and `PickPlaceController` are made of these; the station benchmark and
+door and rack strokes) and `PlanPlayer` are made of these; the station benchmark and
 the physics tests script the arm with them directly.
 """
 
