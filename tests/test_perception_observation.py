@@ -139,3 +139,22 @@ def test_a_remembered_dish_seen_elsewhere_in_its_rack_or_in_a_pushed_in_rack_is_
     p = obs_mod.with_remembered(obs_mod.observation_from_detections([], closed),
                                 [obs_mod.PlacedDish("cup", "top", 0)])
     assert p.observation.dishes == []
+
+
+def test_a_masked_dish_pushed_off_its_mask_stays_masked():
+    """Two touching glasses, both masked: each pushed 6 cm by misses on the other is still the
+    masked dish (`followed`), a third glass 30 cm away is not, and a mask whose dish is still
+    at it does not move."""
+    glass_z = 0.519
+    def seen(*xys):
+        dets = [det("glass", (x, y, glass_z, 1, 0, 0, 0), "counter") for x, y in xys]
+        return obs_mod.observation_from_detections(dets, obs_mod.DishwasherState(True, {"top": True,
+                                                                                       "bottom": True}))
+    masks = [obs_mod.DishMask("glass", (0.50, -0.80), "3 grasps missed"),
+             obs_mod.DishMask("glass", (0.58, -0.80), "3 grasps missed")]
+    now = seen((0.50, -0.86), (0.58, -0.80), (0.50, -0.50))
+    moved = obs_mod.followed(now, masks)
+    assert moved[0].xy_m == pytest.approx((0.50, -0.86)) and moved[1] == masks[1]
+    left = obs_mod.without_masked(now, moved).observation.dishes
+    assert [tuple(np.round(od.pose_W[:2], 2)) for od in left] == [(0.50, -0.50)]
+    assert len(obs_mod.without_masked(now, masks).observation.dishes) == 2  # unfollowed: tried again

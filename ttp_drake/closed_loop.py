@@ -34,6 +34,7 @@ from ttp_drake.perception.observation import (
     DishMask,
     Perceived,
     PlacedDish,
+    followed,
     state_from_observation,
     with_remembered,
     without_masked,
@@ -49,6 +50,7 @@ from ttp_drake.step_checks import (
     lumps_on_counter,
     placement_check,
     seen_near,
+    seen_nearest,
     toggle_check,
 )
 from ttp_drake.systems.grasp_selector import GraspSelectorSystem
@@ -308,9 +310,11 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         """What the cameras see (less the masked dishes), and that with the placed dishes
         they do not see: what the planner decides on."""
         d.GetInputPort("timestep").FixValue(ctx, [t])
-        d.GetInputPort("masked_dishes").FixValue(ctx, list(masks))
         d.GetInputPort("placed_dishes").FixValue(ctx, list(placed))
-        seen = without_masked(d.GetOutputPort("observation").Eval(ctx), masks)
+        raw = d.GetOutputPort("observation").Eval(ctx)
+        masks[:] = followed(raw, masks)
+        d.GetInputPort("masked_dishes").FixValue(ctx, list(masks))
+        seen = without_masked(raw, masks)
         return seen, with_remembered(seen, placed)
 
     for t in range(max_steps):
@@ -417,7 +421,11 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
             report.failure = f"step {t}: {a}: {attempts[key]} tries failed ({why})"
             break
         if why and od is not None and "still seen" in why and attempts[key] >= MAX_GRASP_ATTEMPTS:
-            masks.append(DishMask(od.category, tuple(float(v) for v in od.pose_W[:2]),
+            # Masked where it is seen now: each missed pinch pushes it a little, and masked
+            # where it was tried, a glass pushed out of its mask was tried 33 times (episode
+            # benchmark at 10 dishes, scene 7).
+            now = seen_nearest(after, od.category, od.pose_W, MASK_RADIUS_M, on_counter=True)
+            masks.append(DishMask(od.category, tuple(float(v) for v in now.pose_W[:2]),
                                   f"{attempts[key]} grasps missed"))
     else:
         report.failure = f"out of steps ({max_steps})"

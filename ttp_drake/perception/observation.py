@@ -118,6 +118,34 @@ class DishMask:
                 and float(np.hypot(*(np.asarray(od.pose_W[:2]) - self.xy_m))) <= MASK_RADIUS_M)
 
 
+MASK_FOLLOW_M = 0.12  # a masked dish no longer seen at its mask is the nearest of its category this close
+
+
+def followed(p: Perceived, masks: list[DishMask]) -> list[DishMask]:
+    """The masks moved to where their dishes are seen now. A masked dish is not picked again,
+    but the fingers missing a neighbour push it: seen past MASK_RADIUS_M from its mask, it
+    looked like a new dish and was tried again (two touching glasses, each pushed out of its
+    mask by the misses on the other, 33 misses in one episode of the 10-dish benchmark). A
+    mask with no dish of its category at it takes the nearest one within MASK_FOLLOW_M that
+    no other mask holds; one with none stays where it is."""
+    counter = [od for od in p.observation.dishes if od.on_counter]
+    held = {id(od) for m in masks for od in counter if m.matches(od)}
+    out = []
+    for m in masks:
+        if any(m.matches(od) for od in counter):
+            out.append(m)
+            continue
+        free = [od for od in counter if od.category == m.category and id(od) not in held
+                and float(np.hypot(*(np.asarray(od.pose_W[:2]) - m.xy_m))) <= MASK_FOLLOW_M]
+        if not free:
+            out.append(m)
+            continue
+        od = min(free, key=lambda o: float(np.hypot(*(np.asarray(o.pose_W[:2]) - m.xy_m))))
+        held.add(id(od))
+        out.append(DishMask(m.category, (float(od.pose_W[0]), float(od.pose_W[1])), m.reason))
+    return out
+
+
 def without_masked(p: Perceived, masks: list[DishMask]) -> Perceived:
     """The observation less the masked counter dishes: the planner plans the others, as the
     original sessions' `feasiblePick` hides a dish the robot cannot pick."""
