@@ -50,7 +50,6 @@ from ttp_drake.step_checks import (
     lumps_on_counter,
     placement_check,
     seen_near,
-    seen_nearest,
     toggle_check,
 )
 from ttp_drake.systems.grasp_selector import GraspSelectorSystem
@@ -421,11 +420,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
             report.failure = f"step {t}: {a}: {attempts[key]} tries failed ({why})"
             break
         if why and od is not None and "still seen" in why and attempts[key] >= MAX_GRASP_ATTEMPTS:
-            # Masked where it is seen now: each missed pinch pushes it a little, and masked
-            # where it was tried, a glass pushed out of its mask was tried 33 times (episode
-            # benchmark at 10 dishes, scene 7).
-            now = seen_nearest(after, od.category, od.pose_W, MASK_RADIUS_M, on_counter=True)
-            masks.append(DishMask(od.category, tuple(float(v) for v in now.pose_W[:2]),
+            masks.append(DishMask(od.category, tuple(float(v) for v in od.pose_W[:2]),
                                   f"{attempts[key]} grasps missed"))
     else:
         report.failure = f"out of steps ({max_steps})"

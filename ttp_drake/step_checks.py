@@ -17,7 +17,6 @@ from ttp_drake.perception.observation import Perceived
 from ttp_drake.perception.segmentation import Rejected
 from ttp_drake.task import layout
 from ttp_drake.task.state import Action
-from ttp_drake.task.tokens import ObservedDish
 
 DOOR_TOLERANCE_RAD = 0.15
 SLIDE_TOLERANCE_M = 0.02
@@ -40,20 +39,11 @@ def toggle_check(a: Action, dw: np.ndarray, was_open: bool) -> str:
     return f"the {a.target} rack is {float(dw[i]):.2f} m out, not {goal:.2f} m"
 
 
-def seen_nearest(perceived: Perceived, category_name: str, p_W, radius_m: float, on_counter: bool
-                 ) -> ObservedDish | None:
-    """The dish of the category seen nearest p_W within radius_m (on the counter, or not)."""
-    def dist(od: ObservedDish) -> float:
-        return float(np.linalg.norm(np.asarray(od.pose_W[:2]) - np.asarray(p_W[:2])))
-
-    near = [od for od in perceived.observation.dishes
-            if od.category == category_name and od.on_counter == on_counter and dist(od) <= radius_m]
-    return min(near, key=dist, default=None)
-
-
 def seen_near(perceived: Perceived, category_name: str, p_W, radius_m: float, on_counter: bool) -> bool:
     """Whether a dish of the category is seen within radius_m of p_W (on the counter, or not)."""
-    return seen_nearest(perceived, category_name, p_W, radius_m, on_counter) is not None
+    return any(od.category == category_name and od.on_counter == on_counter
+               and float(np.linalg.norm(np.asarray(od.pose_W[:2]) - np.asarray(p_W[:2]))) <= radius_m
+               for od in perceived.observation.dishes)
 
 
 def lumps_on_counter(result: DetectionResult) -> list[Rejected]:

@@ -6,8 +6,6 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
-from pydrake.common.eigen_geometry import Quaternion
-from pydrake.math import RotationMatrix
 
 from ttp_drake.manipulation import grasps as G
 from ttp_drake.manipulation import primitives as P
@@ -35,8 +33,7 @@ def in_rack(perceived: Perceived, rack_name: str) -> list[tuple[np.ndarray, np.n
     out = []
     for od, det in zip(perceived.observation.dishes, perceived.detections):
         if not od.on_counter and det.area == rack_name:
-            R = RotationMatrix(Quaternion(np.asarray(od.pose_W[3:7], float) /
-                                          np.linalg.norm(od.pose_W[3:7]))).matrix()
+            R = G.rotation_of(od.pose_W).matrix()
             out.append((np.asarray(od.pose_W[:3], float),
                         np.abs(R) @ np.asarray(category(od.category).half_extents_m)))
     return out

@@ -45,16 +45,16 @@ class Grasp:
         return RigidTransform(R, self.X_WG.translation() - PRE_GRASP_M * R.matrix()[:, 2])
 
 
-def yaw_of(pose_W: Sequence[float]) -> float:
-    w, x, y, z = pose_W[3:7]
-    return float(RollPitchYaw(RotationMatrix(_quat(w, x, y, z))).yaw_angle())
-
-
-def _quat(w, x, y, z):
+def rotation_of(pose_W: Sequence[float]) -> RotationMatrix:
+    """The rotation of a pose (xyz + wxyz quaternion, normalised here)."""
     from pydrake.common.eigen_geometry import Quaternion
 
-    q = np.array([w, x, y, z], float)
-    return Quaternion(q / np.linalg.norm(q))
+    q = np.asarray(pose_W[3:7], float)
+    return RotationMatrix(Quaternion(q / np.linalg.norm(q)))
+
+
+def yaw_of(pose_W: Sequence[float]) -> float:
+    return float(RollPitchYaw(rotation_of(pose_W)).yaw_angle())
 
 
 def hand_down(closing_dir_W: np.ndarray) -> RotationMatrix:

@@ -132,15 +132,15 @@ def followed(p: Perceived, masks: list[DishMask]) -> list[DishMask]:
     held = {id(od) for m in masks for od in counter if m.matches(od)}
     out = []
     for m in masks:
-        if any(m.matches(od) for od in counter):
-            out.append(m)
-            continue
+        def dist(od: ObservedDish, m=m) -> float:
+            return float(np.hypot(*(np.asarray(od.pose_W[:2]) - m.xy_m)))
+
         free = [od for od in counter if od.category == m.category and id(od) not in held
-                and float(np.hypot(*(np.asarray(od.pose_W[:2]) - m.xy_m))) <= MASK_FOLLOW_M]
-        if not free:
+                and dist(od) <= MASK_FOLLOW_M]
+        if any(m.matches(od) for od in counter) or not free:
             out.append(m)
             continue
-        od = min(free, key=lambda o: float(np.hypot(*(np.asarray(o.pose_W[:2]) - m.xy_m))))
+        od = min(free, key=dist)
         held.add(id(od))
         out.append(DishMask(m.category, (float(od.pose_W[0]), float(od.pose_W[1])), m.reason))
     return out
