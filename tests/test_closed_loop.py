@@ -169,6 +169,12 @@ def test_a_placement_is_checked_on_the_dish_seen_new_in_the_rack_or_else_on_the_
     assert why == "" and "hidden from the cameras" in note
     why, _ = placement_check(before, _seen_in_bottom_rack(6), "tray", a, 0.0003)
     assert "was not in the hand when it opened (0.3 mm between the fingers)" in why
+    # held until released, but the cameras see through where it would stand: it is not there
+    why, _ = placement_check(before, _seen_in_bottom_rack(6), "tray", a, 0.004, empty=0.9)
+    assert why == ("the tray is not at its place in the bottom rack: the cameras see through 90% of "
+                   "where it would stand")
+    why, note = placement_check(before, _seen_in_bottom_rack(6), "tray", a, 0.004, empty=0.1)
+    assert why == "" and "10% of where it stands seen through" in note
 
 
 def test_dishes_the_cameras_cannot_tell_apart_on_the_counter_keep_the_episode_from_complete():
@@ -180,3 +186,29 @@ def test_dishes_the_cameras_cannot_tell_apart_on_the_counter_keep_the_episode_fr
                                        Rejected("bottom", 900, 0.36, "too large (0.360 m > 0.34 m)")])
     assert [r.points for r in lumps_on_counter(result)] == [2642]
     assert lumps_on_counter(DetectionResult()) == []
+
+
+def test_the_benchmark_counts_dishes_of_one_category_as_interchangeable():
+    from ttp_drake.bench.episode import dishes_right
+
+    cats = ["small_bowl", "cup", "small_bowl"]
+    # one small bowl to the rack, the other to the sink: right either way round
+    assert dishes_right(cats, ["top", "top", "sink"], ["sink", "top", "top"]) == 3
+    # both in the rack is one wrong, and a cup on the floor another
+    assert dishes_right(cats, ["top", "top", "sink"], ["top", "floor", "top"]) == 1
+
+
+def test_the_benchmark_prompt_shows_every_category_of_its_scene():
+    import numpy as np
+
+    from ttp_drake.bench.episode import prompt_session, scene_case, scene_pref
+    from ttp_drake.task.scenes import random_scene
+
+    for index in range(6):
+        _, prompt, expected, _, categories = scene_case(3, index, 10)
+        pref, scene_seed = scene_pref(3, index)
+        spawned = sorted(random_scene(np.random.default_rng(scene_seed), 10).dishes, key=lambda d: d.id)
+        assert categories == [d.category for d in spawned] and len(expected) == 10
+        session = prompt_session(pref, index, 3, set(categories))
+        assert set(categories) <= {d.category for d in session.initial_state.dishes}
+        assert len(prompt.steps) == len(session.steps)

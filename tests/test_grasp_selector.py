@@ -582,3 +582,30 @@ def test_grasp_selector_system_grasps_the_dish_the_planner_picks():
         assert grasps and np.linalg.norm(grasps[0].X_WG.translation()[:2] - od.pose_W[:2]) < r + 0.01
         gs.GetOutputPort("grasps").Eval(gctx)
         assert gs.calls == 1, "computed once per decision"
+
+
+def test_a_cup_is_pinched_where_its_weight_does_not_swing_it_about_the_fingers(model):
+    """Pads on a thin wall resist little torque about their normal: the best cup grasps close
+    on the line through its centre of mass (the handle's line), not beside the handle."""
+    from ttp_drake.manipulation.grasp_sampler import turn_lever_m
+    from ttp_drake.scene.dishes import com_O
+
+    yaw = math.radians(30)
+    dishes = [("cup", _at("cup", yaw=yaw))]
+    req, _, _ = _request(dishes, 0)
+    p_cm = req.p_WScm
+    assert p_cm == pytest.approx(dishes[0][1][:3] + RotationMatrix.MakeZRotation(yaw) @ com_O("cup"))
+    assert com_O("cup")[0] < -0.01  # the handle is on +x, the body's centre towards -x
+    handle_W = RotationMatrix.MakeZRotation(yaw) @ np.array([1.0, 0.0, 0.0])
+    beside = [c for c in PinchSampler().sample(req)
+              if abs(float((c.X_WG.translation() - p_cm)[:2] @ handle_W[:2])) < 0.01]
+    assert beside and min(c.turn_lever_m for c in beside) > 0.004
+    for sampler, n in ((A.AntipodalSampler(), 5), (PinchSampler(), 1)):  # the pinches: 5 in all
+        best = sampler.sample(req)[:n]
+        assert len(best) == n
+        for c in best:
+            assert c.turn_lever_m == pytest.approx(turn_lever_m(c.X_WG, p_cm))
+            assert c.turn_lever_m < 0.003, (sampler.name, c.turn_lever_m)
+    from ttp_drake.manipulation.grasps import select_grasps
+    first = select_grasps(model, "cup", dishes[0][1], panda.HOME_Q)[0]  # what the closed loop tries first
+    assert turn_lever_m(first.X_WG, p_cm) < 0.001

@@ -304,6 +304,38 @@ def test_a_plate_set_down_again_is_lifted_off_what_it_sits_on_moved_across_and_l
     assert plan[len(closed)].width_m == P.OPEN_M  # let go where it came down
 
 
+def test_a_plate_that_will_not_go_down_into_its_slot_is_put_back_where_it_was_picked():
+    """`put_back` from a hand stopped 6 cm above its release: straight up out of the rack,
+    still closed, then down over the pinch, where the fingers open with the plate as it was
+    picked (flat on the counter, PLACE_DROP_M up), and up again."""
+    m = motions.arm_model()
+    cat = "big_plate"
+    pose = _pose([0.30, -0.98, layout.COUNTER_TOP_Z_M + category(cat).half_extents_m[2]])
+    target = rack_target_W("bottom", layout.candidates("bottom", cat)[1], P.RACK_PULL_M)
+    from ttp_drake.closed_loop import release_time_s
+    placed, _, _ = _first_place_plan(m, cat, pose, target, np.array(motions.panda.HOME_Q))
+    q_held = next(w.q for w in placed if w.t_s == release_time_s(placed))
+    q_pinch = next(w.q for w in placed if w.width_m < 0.01)
+    X_place = motions.tcp_pose(m, q_held)
+    X_stuck = RigidTransform(X_place.rotation(), X_place.translation() + [0, 0, 0.06])
+    q_stuck = motions.solve_ik(m, X_stuck, q_held)
+    plan = P.put_back(m, q_stuck, 10.0, cat, pose, q_pinch)
+    assert plan[0].t_s == 10.0 and np.allclose(plan[0].q, q_stuck)
+    k_open = next(k for k, w in enumerate(plan) if w.width_m > 0.01)
+    assert all(w.width_m == 0.0 for w in plan[:k_open]) and plan[-1].width_m == P.OPEN_M
+    # first straight up out of the rack, by PLACE_ABOVE_M + SEAT_LIFT_M
+    p_first = np.array([motions.tcp_pose(m, w.q).translation() for w in plan if w.t_s <= 11.2 + 1e-9])
+    assert np.allclose(p_first[:, :2], X_stuck.translation()[:2], atol=0.002)
+    z_out = X_stuck.translation()[2] + P.PLACE_ABOVE_M + P.SEAT_LIFT_M
+    assert p_first[-1, 2] == pytest.approx(z_out, abs=0.002)
+    # let go over the pinch, the plate back as it was picked
+    X_release = motions.tcp_pose(m, plan[k_open].q)
+    X_pinch = motions.tcp_pose(m, q_pinch)
+    assert np.allclose(X_release.translation(), X_pinch.translation() + [0, 0, P.PLACE_DROP_M], atol=0.002)
+    assert np.allclose(X_release.rotation().matrix(), X_pinch.rotation().matrix(), atol=0.02)  # IK: 1 degree
+    assert motions.tcp_pose(m, plan[-1].q).translation()[2] > X_release.translation()[2] + 0.05
+
+
 def test_a_carried_dish_is_kept_upright_on_its_way():
     """`kept_upright`: a posture or a joint move that tilts the held dish past the bound is not
     clear; turning the hand about its own axis (the last joint) keeps it upright."""

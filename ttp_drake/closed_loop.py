@@ -23,12 +23,15 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
 from ttp_drake.manipulation import primitives as P
 from ttp_drake.manipulation.actions import action_model, plan_action, rack_target_W
+from ttp_drake.manipulation.grasps import rotation_of
 from ttp_drake.manipulation.reach import Workcell
+from ttp_drake.perception.free_space import empty_fraction
 from ttp_drake.perception.observation import (
     MASK_RADIUS_M,
     DishMask,
@@ -249,30 +252,44 @@ def release_time_s(waypoints: list[motions.Waypoint]) -> float | None:
 
 def seat_in_tines(simulator: Simulator, controller: PlanPlayer,
                   q_measured: Callable[[], np.ndarray], model, plan: list[motions.Waypoint],
-                  category_name: str) -> tuple[list[motions.Waypoint], int]:
+                  category_name: str) -> tuple[list[motions.Waypoint], int, bool]:
     """At the release of a plate (the simulator there): while the arm's measured hand
     (`q_measured`) stands more than SEAT_STALL_M above where the plan sent it (the plate on a
     tine's top), set it down again a little to either side of the release
-    (`primitives.reseat`). (The plan now playing, the number of times it was set down again.)"""
+    (`primitives.reseat`). (The plan now playing, the number of times it was set down again,
+    whether the plate went down where it was sent.)"""
     ctx = simulator.get_mutable_context()
     ctrl_ctx = controller.GetMyMutableContextFromRoot(ctx)
     q_held = next(w.q for w in plan if abs(w.t_s - ctx.get_time()) < 1e-9)
     X_release = X_goal = motions.tcp_pose(model, q_held)
-    for n, dy_m in enumerate(P.SEAT_SHIFTS_M):
+    def stalled() -> bool:
         q_meas = np.asarray(q_measured(), float)
-        if motions.tcp_pose(model, q_meas).translation()[2] - X_goal.translation()[2] < P.SEAT_STALL_M:
-            return plan, n
+        return motions.tcp_pose(model, q_meas).translation()[2] - X_goal.translation()[2] >= P.SEAT_STALL_M
+
+    for n, dy_m in enumerate(P.SEAT_SHIFTS_M):
+        if not stalled():
+            return plan, n, True
         try:
-            plan = motions.retime(P.reseat(model, q_held, q_meas, ctx.get_time(), X_release, dy_m),
+            plan = motions.retime(P.reseat(model, q_held, q_measured(), ctx.get_time(), X_release, dy_m),
                                   P.carry_speed_fraction(category_name))
         except P.CannotExecute:
-            return plan, n
+            return plan, n, False
         controller.set_plan(ctrl_ctx, Plan(plan, "set down again"))
         t_release = release_time_s(plan)
         _advance(simulator, t_release)
         q_held = next(w.q for w in plan if w.t_s == t_release)
         X_goal = motions.tcp_pose(model, q_held)
-    return plan, len(P.SEAT_SHIFTS_M)
+    return plan, len(P.SEAT_SHIFTS_M), not stalled()
+
+
+def put_back_plan(model, q_now: np.ndarray, t0_s: float, od, q_pinch) -> list[motions.Waypoint] | None:
+    """The plan that takes a plate stuck on the tines back to where it was picked
+    (`primitives.put_back`), or None where the arm cannot (it is then let go where it is)."""
+    try:
+        return motions.retime(P.put_back(model, q_now, t0_s, od.category, od.pose_W, q_pinch),
+                              P.carry_speed_fraction(od.category))
+    except P.CannotExecute:
+        return None
 
 
 def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int = 60,
@@ -285,7 +302,8 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
     pick by the cameras (the dish no longer seen where it was on the counter), a placement by
     the cameras (the dish seen at its candidate in the rack) or, for a dish they cannot see
     there, by the fingers (the dish in the hand until they opened, and seen nowhere else in the
-    rack): the episode remembers it in its place for the planner. A missed pick is retried up to
+    rack) and the depth images (they do not see through where it would stand): the episode
+    remembers it in its place for the planner. A missed pick is retried up to
     MAX_GRASP_ATTEMPTS times (its best grasps tried last); a dish the arm cannot move is masked
     for the planner, which goes on with the others. The plant's ground truth is read only for
     the report."""
@@ -362,15 +380,22 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
                     else perceived.observation.rack_out.get(str(a.target), False))
         parts.controller.set_plan(ctrl_ctx, Plan(waypoints, name))
         held_m = None  # the fingers' width just before they open over the dish's place
+        put_back = False  # a plate that would not go down into its slot, taken back to the counter
         t_release = None if a.kind == "toggle" else release_time_s(waypoints)
         try:
             if t_release is not None:
                 _advance(simulator, t_release)
                 if a.kind == "place" and od.category in layout.IN_TINES:
-                    waypoints, reseated = seat_in_tines(simulator, parts.controller, measured_q,
-                                                        model, waypoints, od.category)
+                    q_pinch = next(w.q for w in waypoints if w.width_m < 0.01)
+                    waypoints, reseated, seated = seat_in_tines(simulator, parts.controller, measured_q,
+                                                                model, waypoints, od.category)
                     if reseated:
                         name += f" (set down again {reseated}x)"
+                    if not seated:
+                        back = put_back_plan(model, measured_q(), ctx.get_time(), od, q_pinch)
+                        if back is not None:
+                            waypoints, put_back = back, True
+                            parts.controller.set_plan(ctrl_ctx, Plan(waypoints, "put back"))
                 held_m = float(d.GetOutputPort("hand.state").Eval(ctx)[0])
             _advance(simulator, waypoints[-1].t_s + settle_s)
             if a.kind == "toggle" and not has_ground_truth(parts.station):
@@ -394,10 +419,17 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
                 # placing took its dishes with it), from the slide measured after the step.
                 out_m = float(d.GetOutputPort("dishwasher.state").Eval(ctx)[1 if a.rack == "top" else 2])
                 target = rack_target_W(a.rack, cand, out_m)
-            if seen_near(after, od.category, od.pose_W, MASK_RADIUS_M, on_counter=True):
+            if put_back:
+                why = (f"the {od.category} would not go down between the tines (set down "
+                       f"{1 + len(P.SEAT_SHIFTS_M)} times): put back on the counter")
+            elif seen_near(after, od.category, od.pose_W, MASK_RADIUS_M, on_counter=True):
                 why = f"the {od.category} is still seen where it was: the grasp missed"
             elif a.kind == "place":
-                why, step.note = placement_check(seen, after, od.category, a, held_m)
+                fusion = parts.perception.fusion
+                X_WO = RigidTransform(rotation_of(target), target[:3]).GetAsMatrix4()
+                views = fusion.depth_views(fusion.GetMyContextFromRoot(ctx))
+                empty = empty_fraction(od.category, X_WO, views)
+                why, step.note = placement_check(seen, after, od.category, a, held_m, empty)
                 if not why:
                     placed.append(PlacedDish(od.category, a.rack, a.candidate))
             elif held_m is not None and held_m < HELD_WIDTH_M:
@@ -419,9 +451,11 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         if why and od is None and attempts[key] >= MAX_TOGGLE_ATTEMPTS:
             report.failure = f"step {t}: {a}: {attempts[key]} tries failed ({why})"
             break
-        if why and od is not None and "still seen" in why and attempts[key] >= MAX_GRASP_ATTEMPTS:
+        retried = put_back or "still seen" in why  # the dish is still on the counter
+        if why and od is not None and retried and attempts[key] >= MAX_GRASP_ATTEMPTS:
             masks.append(DishMask(od.category, tuple(float(v) for v in od.pose_W[:2]),
-                                  f"{attempts[key]} grasps missed"))
+                                  f"{attempts[key]} grasps missed" if not put_back
+                                  else f"put back {attempts[key]} times"))
     else:
         report.failure = f"out of steps ({max_steps})"
     report.left = [(m.category, m.xy_m, m.reason) for m in masks]

@@ -3,8 +3,9 @@
 The door and the racks by the dishwasher's joints; a pick by the cameras (the dish no longer
 seen where it was on the counter); a placement by the cameras (the dish seen new at its
 candidate in the rack) or, for a dish they cannot see there, by the fingers (the dish in the
-hand until they opened). The closed loop (`closed_loop.run_episode`) turns a failed check
-into a failed step with its cause; none of these reads the plant's ground truth.
+hand until they opened) and the depth images (not seen through where it would stand). The
+closed loop (`closed_loop.run_episode`) turns a failed check into a failed step with its cause;
+none of these reads the plant's ground truth.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from ttp_drake.manipulation import primitives as P
+from ttp_drake.perception.free_space import EMPTY_FRACTION
 from ttp_drake.perception.objects import DetectionResult
 from ttp_drake.perception.observation import Perceived
 from ttp_drake.perception.segmentation import Rejected
@@ -61,15 +63,19 @@ def rack_candidates(perceived: Perceived, rack_name: str, category_name: str) ->
 
 
 def placement_check(before: Perceived, after: Perceived, category_name: str, a: Action,
-                    held_m: float | None) -> tuple[str, str]:
-    """(why the placement failed or '', a note) from what the cameras saw before and after
-    and the fingers' width when they opened over the rack.
+                    held_m: float | None, empty: float | None = None) -> tuple[str, str]:
+    """(why the placement failed or '', a note) from what the cameras saw before and after,
+    the fingers' width when they opened over the rack and the fraction of the space the dish
+    would fill at its place that the cameras see through (`empty`, `perception.free_space`;
+    None: not looked at).
 
     The placed dish is what the cameras see in the rack after and did not see before (the
     dishes of its category there, by candidate): it must stand within PLACE_SEEN_M of its
-    candidate, so a neighbour seen near the place does not pass for it. A dish not seen at
-    all may be hidden there (behind a bigger dish, under the other rack): it was placed if
-    it was in the hand when the fingers opened."""
+    candidate, so a neighbour seen near the place does not pass for it. A dish not detected
+    at all may be hidden there (behind a bigger dish, under the other rack): it was placed if
+    it was in the hand when the fingers opened and the cameras do not see through where it
+    would stand (a cup that swung out of the fingers on the way, a plate that toppled off the
+    tines, leave that space empty)."""
     new = list(rack_candidates(after, a.rack, category_name))
     for c in rack_candidates(before, a.rack, category_name):
         if c in new:
@@ -84,4 +90,9 @@ def placement_check(before: Perceived, after: Perceived, category_name: str, a: 
     if held_m is not None and held_m < HELD_WIDTH_M:
         return (f"the {category_name} is not seen at its place in the {a.rack} rack and was not in the "
                 f"hand when it opened ({1000 * held_m:.1f} mm between the fingers)"), ""
-    return "", "not seen at its place (hidden from the cameras); it was in the hand until released there"
+    if empty is not None and empty > EMPTY_FRACTION:
+        return (f"the {category_name} is not at its place in the {a.rack} rack: the cameras see through "
+                f"{100 * empty:.0f}% of where it would stand"), ""
+    seen = "" if empty is None else f", {100 * empty:.0f}% of where it stands seen through"
+    return "", (f"not seen at its place (hidden from the cameras{seen}); it was in the hand until "
+                "released there")

@@ -2,11 +2,12 @@
 
 Without `--scenes`: one episode on a scenario and prompt (default: what `make demo` runs).
 With `--scenes N`: N random scenes of `--dishes K` dishes from the generator, each with a
-prompt the expert records for a different unseen-test preference on another random scene,
-run `--workers W` at a time. A dish is right when it rests at the end in the rack its
-preference gives it (or the sink where it says so) and the door is closed
-(`dish_success_rate`); `dish_placed_rate` is the same without the door. The policy is the
-shipped TTP, or the scripted expert (`--policy expert`, the planner's upper bound).
+prompt the expert records for a different unseen-test preference on another random scene that
+holds every category of this one (`prompt_session`), run `--workers W` at a time. A dish is
+right when it rests at the end in the rack its preference gives it (or the sink where it says
+so; dishes of one category are interchangeable) and the door is closed (`dish_success_rate`);
+`dish_placed_rate` is the same without the door. The policy is the shipped TTP, or the
+scripted expert (`--policy expert`, the planner's upper bound).
 """
 
 from __future__ import annotations
@@ -57,25 +58,62 @@ def scene_pref(seed: int, index: int):
 
 
 def scene_case(seed: int, index: int, dishes: int):
-    """Scene `index` of a seed: (scenario, prompt, expected place of each station dish)."""
+    """Scene `index` of a seed: (scenario, prompt, expected place of each station dish, the
+    preference's name, each station dish's category)."""
     import numpy as np
 
     from ttp_drake.scenario import RandomDishes, load_scenario
-    from ttp_drake.task.generate import make_session
     from ttp_drake.task.policy import prompt_from_session
     from ttp_drake.task.scenes import random_scene
     from ttp_drake.task.session import record_expert
 
     pref, scene_seed = scene_pref(seed, index)
-    prompt = prompt_from_session(make_session(pref, index, "full", seed), f"scene {index} prompt")
     scenario = load_scenario(None, "default")
     scenario.dishes = []
     scenario.random_dishes = RandomDishes(count=dishes, seed=scene_seed)
     # The station spawns exactly this state (`station.dish_spawns`): the expert says where each goes.
     initial = random_scene(np.random.default_rng(scene_seed), dishes)
+    session = prompt_session(pref, index, seed, {d.category for d in initial.dishes})
+    prompt = prompt_from_session(session, f"scene {index} prompt")
     final = record_expert(initial, pref, "full", np.random.default_rng(0)).final_state
-    expected = [d.location for d in sorted(final.dishes, key=lambda d: d.id)]
-    return scenario, prompt, expected, pref.canonical_name
+    by_id = sorted(final.dishes, key=lambda d: d.id)
+    return scenario, prompt, [d.location for d in by_id], pref.canonical_name, [d.category for d in by_id]
+
+
+PROMPT_DRAWS = 200  # sessions drawn at most for a prompt that shows every category of a scene
+
+
+def prompt_session(pref, index: int, seed: int, categories: set[str]):
+    """The prompt of scene `index`: the first of the preference's expert sessions (full
+    visibility; `generate.make_session`, numbered from `index` on) whose dishes include every
+    category of the scene. A category the demonstration never shows has no rack a planner
+    could read from it (of 20 seed-1 scenes, 12 held one: 28 of 120 dishes)."""
+    from ttp_drake.task.generate import make_session
+
+    best, best_n = None, -1
+    for k in range(PROMPT_DRAWS):
+        session = make_session(pref, index + 1000 * k, "full", seed)
+        n = len(categories & {d.category for d in session.initial_state.dishes})
+        if n == len(categories):
+            return session
+        if n > best_n:
+            best, best_n = session, n
+    return best
+
+
+def dishes_right(categories: list[str], expected: list[str], ended: list[str]) -> int:
+    """How many dishes ended where the preference puts their category. Dishes of one category
+    are interchangeable: where a rack holds only some of them (the rest to the sink), which ones
+    go is the order of picks, not the preference (two small bowls, one to the rack and one to the
+    sink, are right either way round)."""
+    from collections import Counter
+
+    right = 0
+    for cat in set(categories):
+        want = Counter(e for c, e in zip(categories, expected) if c == cat)
+        got = Counter(w for c, w in zip(categories, ended) if c == cat)
+        right += sum(min(n, got[place]) for place, n in want.items())
+    return right
 
 
 def run_scene(job: tuple) -> dict:
@@ -84,16 +122,17 @@ def run_scene(job: tuple) -> dict:
     from ttp_drake.closed_loop import run_closed_loop
     from ttp_drake.commands.demo import make_policy
 
-    scenario, prompt, expected, pref_name = scene_case(seed, index, dishes)
+    scenario, prompt, expected, pref_name, categories = scene_case(seed, index, dishes)
     policy = make_policy(policy_kind, checkpoint, prompt, f"scene {index} prompt")
     t0 = time.perf_counter()
     rep = run_closed_loop(scenario, policy, prompt, max_steps, progress=False)
     wall = time.perf_counter() - t0
     where = list(rep.where.values())  # station dishes, in spawn order
-    placed = sum(w == e for w, e in zip(where, expected))
+    placed = dishes_right(categories, expected, where)
     door_closed = rep.door_closed
     row = _episode_row(rep, wall, policy.name)
-    row.update({"scene": index, "preference": pref_name, "expected": expected, "ended": where,
+    row.update({"scene": index, "preference": pref_name, "categories": categories,
+                "expected": expected, "ended": where,
                 "dishes_right_ignoring_door": placed, "door_closed": door_closed,
                 "dishes_right": placed if door_closed else 0})
     return row

@@ -10,10 +10,10 @@ the hand's opening (less a clearance) apart, with normals inside the friction co
 the closing axis. On a thin wall (a 4 mm dish wall, seen as one or two layers of points)
 the two faces are the wall's two sides. The TCP goes midway between the faces.
 
-Each candidate is scored by its antipodal alignment, its top-down-ness and the distance
-from its contacts to the dish's centre of mass (the perceived box centre: the dishes are
-symmetric but for the cup's handle); whether the hand reaches it and keeps clear of the
-scene is for the selector to say.
+Each candidate is scored by its antipodal alignment, its top-down-ness, the distance from
+its contacts to the dish's centre of mass (its category model's, at the perceived pose) and
+that centre's lever about the closing axis (`grasp_sampler.turn_lever_m`); whether the hand
+reaches it and keeps clear of the scene is for the selector to say.
 """
 
 from __future__ import annotations
@@ -25,7 +25,13 @@ import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 from scipy.spatial import cKDTree
 
-from ttp_drake.manipulation.grasp_sampler import GraspCandidate, GraspRequest, ScoreWeights, grasp_score
+from ttp_drake.manipulation.grasp_sampler import (
+    GraspCandidate,
+    GraspRequest,
+    ScoreWeights,
+    grasp_score,
+    turn_lever_m,
+)
 from ttp_drake.manipulation.hand_collision import OPEN_M, pad_half_width_m, pad_span_G
 from ttp_drake.task.categories import category
 
@@ -162,7 +168,7 @@ class AntipodalSampler:
             return []
         seeds = rng.choice(above, size=min(cfg.seeds, len(above)), replace=False)
         depths = rng.uniform(*_depth_range(), size=len(seeds))
-        c_W = np.asarray(request.pose_W[:3], float)
+        c_W = request.p_WScm
         r_dish = max(category(request.category).half_extents_m[:2])
         cos_cone = math.cos(math.atan(cfg.friction_mu))
         lo, hi = pad_span_G()
@@ -184,10 +190,12 @@ class AntipodalSampler:
                 mid = p_WG + depth * M[:, 2]
                 com = float(np.linalg.norm(mid - c_W))
                 top_down = float(-M[2, 2])
+                X_WG = RigidTransform(R, p_WG)
+                lever = turn_lever_m(X_WG, c_W)
                 score = grasp_score(faces.alignment, top_down, com, r_dish, cfg.weights,
-                                    faces.length_m / pad_length)
-                out.append(GraspCandidate(RigidTransform(R, p_WG), self.name, faces.alignment, top_down, com,
-                                          faces.y_high - faces.y_low, score, faces.length_m))
+                                    faces.length_m / pad_length, lever)
+                out.append(GraspCandidate(X_WG, self.name, faces.alignment, top_down, com,
+                                          faces.y_high - faces.y_low, score, faces.length_m, lever))
         out.sort(key=lambda c: -c.score)
         return out
 

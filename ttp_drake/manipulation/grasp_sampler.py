@@ -45,6 +45,15 @@ class GraspRequest:
     def dish_xyz_W(self) -> np.ndarray:
         return self.scene_xyz_W[self.dish_indices]
 
+    @property
+    def p_WScm(self) -> np.ndarray:
+        """The dish's centre of mass, from its category's model at the perceived pose (off the
+        box centre for a cup: its handle on one side, its heavier base below)."""
+        from ttp_drake.manipulation.grasps import rotation_of
+        from ttp_drake.scene.dishes import com_O
+
+        return np.asarray(self.pose_W[:3], float) + rotation_of(self.pose_W) @ com_O(self.category)
+
 
 @dataclass(frozen=True)
 class GraspCandidate:
@@ -58,6 +67,7 @@ class GraspCandidate:
     contact_width_m: float  # how far apart the two contacts are along the closing axis
     score: float = 0.0
     contact_length_m: float = 0.0  # the contacts' extent along the pads: what resists a turn
+    turn_lever_m: float = 0.0  # the weight's lever about the closing axis (`turn_lever_m`)
 
 
 @dataclass(frozen=True)
@@ -68,14 +78,29 @@ class ScoreWeights:
     top_down: float = 1.0
     com: float = 0.5  # per dish radius of distance from the contacts to the centre of mass
     contact: float = 0.5  # per pad length of contact along the pads
+    turn: float = 2.0  # per dish radius of the weight's lever about the closing axis
+
+
+def turn_lever_m(X_WG: RigidTransform, p_WScm: np.ndarray) -> float:
+    """How far the centre of mass lies to the side of the closing axis through the TCP, seen
+    along gravity: the lever of the dish's weight about that axis. Pads pinching a thin wall
+    touch it in a small patch that resists little torque about their normal, so a dish held
+    with such a lever swings about the pinch as the arm moves (a cup pinched beside its
+    handle swung 110 degrees on its way to the rack and fell); on the line through the centre
+    of mass, its weight has none."""
+    y = X_WG.rotation().matrix()[:, 1]
+    side = np.cross([0.0, 0.0, 1.0], y)
+    return abs(float((np.asarray(p_WScm, float) - X_WG.translation()) @ side))
 
 
 def grasp_score(alignment: float, top_down: float, com_distance_m: float, dish_radius_m: float,
-                w: ScoreWeights = ScoreWeights(), contact_fraction: float = 0.0) -> float:
-    """Antipodal alignment, top-down-ness and the pads' contact up, distance to the centre of
-    mass down (the held dish's weight then turns it less in the fingers)."""
+                w: ScoreWeights = ScoreWeights(), contact_fraction: float = 0.0,
+                turn_lever_m: float = 0.0) -> float:
+    """Antipodal alignment, top-down-ness and the pads' contact up; distance to the centre of
+    mass and the weight's lever about the closing axis down (the held dish's weight then turns
+    it less in the fingers)."""
     return (w.alignment * alignment + w.top_down * top_down - w.com * com_distance_m / dish_radius_m
-            + w.contact * contact_fraction)
+            + w.contact * contact_fraction - w.turn * turn_lever_m / dish_radius_m)
 
 
 class GraspSampler(Protocol):

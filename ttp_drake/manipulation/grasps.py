@@ -6,8 +6,9 @@ A dish is taken with a top-down pinch across its wall (cup, glass, bowls: one fi
 one outside) or its rim (plates), or across a tray's wall. Candidates come from the dish's
 category and its perceived pose only (what perception gives the planner), around the dish
 every 45 degrees; the choice keeps those the arm reaches (grasp and pre-grasp by IK) whose
-fingers stay clear of the neighbouring dishes, ranks them by how far the arm must turn from
-where it is, and returns the best few.
+fingers stay clear of the neighbouring dishes, ranks them by how well they hold the dish (pads
+along a flared wall; no lever for its weight about the fingers, `grasp_sampler.turn_lever_m`)
+and then by how far the arm must turn from where it is, and returns the best few.
 """
 
 from __future__ import annotations
@@ -19,10 +20,16 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
-from ttp_drake.manipulation.grasp_sampler import GraspCandidate, GraspRequest, ScoreWeights, grasp_score
+from ttp_drake.manipulation.grasp_sampler import (
+    GraspCandidate,
+    GraspRequest,
+    ScoreWeights,
+    grasp_score,
+    turn_lever_m,
+)
 from ttp_drake.manipulation.hand_collision import pad_span_G
 from ttp_drake.scene import motions
-from ttp_drake.scene.dishes import WALL_M, pinched_wall, wall_flare_rad
+from ttp_drake.scene.dishes import WALL_M, com_O, pinched_wall, wall_flare_rad
 from ttp_drake.task.categories import category
 
 PRE_GRASP_M = 0.12  # straight above the grasp, where the descent starts
@@ -139,7 +146,8 @@ def fingers_clear(X_WG: RigidTransform, obstacles: Sequence[tuple[np.ndarray, np
 def select_grasps(model: motions.ArmModel, category_name: str, pose_W: Sequence[float], q_seed,
                   obstacles: Sequence[tuple[np.ndarray, np.ndarray]] = (), top_k: int = 5
                   ) -> list[Grasp]:
-    """The reachable, collision-free pinches of a dish, nearest the arm's joints first."""
+    """The reachable, collision-free pinches of a dish: those that hold it best first, then
+    nearest the arm's joints."""
     found = []
     for X in pinch_poses(category_name, pose_W):
         if not fingers_clear(X, obstacles):
@@ -151,8 +159,11 @@ def select_grasps(model: motions.ArmModel, category_name: str, pose_W: Sequence[
         except motions.IkFailed:
             continue
         found.append(Grasp(X, q, q_pre))
-    # Pads along the dish's wall (a tilted hand) first: the dish does not turn in the hand.
+    # Pads along the dish's wall (a tilted hand) first: the dish does not turn in the hand;
+    # then those its weight does not swing about the fingers (a cup on its handle's line).
+    p_cm = np.asarray(pose_W[:3], float) + rotation_of(pose_W) @ com_O(category_name)
     found.sort(key=lambda g: (round(-float(g.X_WG.rotation().matrix()[2, 2]), 3),
+                              round(turn_lever_m(g.X_WG, p_cm), 3),
                               float(np.linalg.norm(g.q_pre - np.asarray(q_seed)))))
     return found[:top_k]
 
@@ -161,7 +172,8 @@ class PinchSampler:
     """The category pinches (`pinch_poses`) as a `GraspSampler`: they read the category and
     the perceived pose, not the points. Each is across a wall by the category's model, so its
     alignment is 1 and, top-down, so is its top-down-ness; the nearer the dish's centre, the
-    better (a tray's wall middles before its corners)."""
+    better (a tray's wall middles before its corners), and the less its weight turns it (a cup
+    opposite its handle first: `grasp_sampler.turn_lever_m`)."""
 
     name = "pinch"
 
@@ -170,6 +182,7 @@ class PinchSampler:
 
     def sample(self, request: GraspRequest) -> list[GraspCandidate]:
         c = np.asarray(request.pose_W[:3], float)
+        p_cm = request.p_WScm
         hx, hy, hz = category(request.category).half_extents_m
         lo, hi = pad_span_G()
         out = []
@@ -179,8 +192,9 @@ class PinchSampler:
             # how much of the pads (tips `hi` below the TCP, roots `-lo` above) the dish's height meets
             z = X.translation()[2]
             overlap = max(0.0, min(c[2] + hz, z - lo) - max(c[2] - hz, z - hi)) / (hi - lo)
-            out.append(GraspCandidate(X, self.name, 1.0, top_down, d, WALL_M,
-                                      grasp_score(1.0, top_down, d, max(hx, hy), self.weights, overlap),
-                                      overlap * (hi - lo)))
+            lever = turn_lever_m(X, p_cm)
+            score = grasp_score(1.0, top_down, d, max(hx, hy), self.weights, overlap, lever)
+            out.append(GraspCandidate(X, self.name, 1.0, top_down, d, WALL_M, score,
+                                      overlap * (hi - lo), lever))
         out.sort(key=lambda g: -g.score)
         return out

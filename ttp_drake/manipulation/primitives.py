@@ -395,6 +395,31 @@ def reseat(model, q_held, q_measured, t0_s: float, X_place: RigidTransform, dy_m
     return plan + let_go(model, X_goal, plan[-1].q, plan[-1].t_s)
 
 
+def put_back(model, q_measured, t0_s: float, category_name: str, pose_W, q_pinch) -> list[motions.Waypoint]:
+    """The plan that takes a held dish that would not go down into its slot back to where it
+    was picked (perceived at `pose_W`, pinched at the joints `q_pinch`), still closed: straight
+    up out of the rack from where it is (`q_measured`), carried (kept as upright as at either
+    end) over its counter spot, down to PLACE_DROP_M above the pinch, let go, straight up.
+    Let go on a tine's top instead, a plate toppled off the rack."""
+    X_now = motions.tcp_pose(model, q_measured)
+    X_pinch = motions.tcp_pose(model, q_pinch)
+    X_out = RigidTransform(X_now.rotation(), X_now.translation() + [0.0, 0.0, PLACE_ABOVE_M + SEAT_LIFT_M])
+    X_over = RigidTransform(X_pinch.rotation(), X_pinch.translation() + [0.0, 0.0, PLACE_ABOVE_M])
+    X_down = RigidTransform(X_pinch.rotation(), X_pinch.translation() + [0.0, 0.0, PLACE_DROP_M])
+    X_GO = held_X_OG(category_name, pose_W, X_pinch).inverse()
+    carrying = kept_upright(model.holding(category_name, X_GO) if model.holding else model, X_GO,
+                            max(tilt_rad(X_now @ X_GO), tilt_rad(X_pinch @ X_GO)) + CARRY_TILT_SLACK_RAD)
+    plan = [W(t0_s, np.asarray(q_measured, float), 0.0)]
+    plan += _line(model, X_now, X_out, plan[-1].q, t0_s, t0_s + 1.2, 0.0, "out of the rack")
+    _free_move(carrying, plan, _ik(model, X_over, q_pinch, "over where it was picked"), 0.0, 0.8, 1.5,
+               "carrying it back")
+    t = plan[-1].t_s
+    plan += _line(model, X_over, X_down, plan[-1].q, t, t + 1.0, 0.0, "setting it down")
+    t += 1.0
+    plan += [W(t + 0.5, plan[-1].q, OPEN_M), W(t + 0.7, plan[-1].q, OPEN_M)]
+    return plan + _line(model, X_down, X_over, plan[-1].q, t + 0.7, t + 1.5, OPEN_M, "up again")
+
+
 # A plate is carried to above every dish its rack may hold before it comes down over its
 # slot: the arm's free move ends at the top of the approach (PLACE_ABOVE_M over the release,
 # below the tops of dishes already standing in the rack), and a plate arriving there along

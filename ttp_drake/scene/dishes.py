@@ -8,9 +8,12 @@ stable rest under point contact), plates have a steep rim to pinch, the cup a ha
 
 from __future__ import annotations
 
+import functools
 import math
 
-from ttp_drake.scene.sdf import Link, Part, link_sdf, model_sdf, ring
+import numpy as np
+
+from ttp_drake.scene.sdf import Link, Part, composite_inertia, link_sdf, model_sdf, ring
 from ttp_drake.task.categories import category
 
 WALL_M = 0.004  # wall thickness of every dish
@@ -116,6 +119,16 @@ def dish_parts(name: str) -> list[Part]:
                  mu=DISH_MU),
         ]
     raise KeyError(name)
+
+
+def com_O(name: str) -> np.ndarray:
+    """A category's centre of mass in its body frame (the model's, as the plant has it)."""
+    return _com_O(name).copy()
+
+
+@functools.cache
+def _com_O(name: str) -> np.ndarray:
+    return np.asarray(composite_inertia(dish_parts(name), category(name).mass_kg)[0], float)
 
 
 def dish_link(name: str) -> Link:

@@ -83,6 +83,11 @@ class PointCloudFusion(LeafSystem):
             "point_cloud", lambda: AbstractValue.Make(PointCloud(0)), self._calc_point_cloud,
             prerequisites_of_calc={cloud_port.cache_entry().ticket()})
 
+    def depth_views(self, context) -> list[tuple[np.ndarray, CameraView]]:
+        """Each camera's depth image (metres, H x W) with its intrinsics and pose, as fused:
+        what a free-space check (`perception.free_space`) looks through."""
+        return [(port.Eval(context).data[..., 0], cam) for port, cam in zip(self._depth, self._cameras)]
+
     def _calc_cloud(self, context, output) -> None:
         images = []
         for rgb_port, depth_port in zip(self._rgb, self._depth):
