@@ -376,3 +376,38 @@ def test_the_palm_keeps_clear_of_the_dishes_beside_a_place():
     in_the_way = (palm_after, np.array([0.02, 0.02, 0.02]))
     assert C.palm_clear(X_tilted, [in_the_way])
     assert P.back_off_direction(X_tilted, [in_the_way]) == pytest.approx([0.0, 0.0, 1.0])
+
+
+def test_an_fr3_is_planned_within_its_own_joint_ranges():
+    """The FR3's joint 6 starts at 0.5445 rad, the Panda's at -0.0175: a hand pose the Panda
+    reaches with joint 6 at 0.3 rad is solved for an FR3 within its range (or not at all), so
+    its hardware envelope never has to refuse the plan."""
+    from ttp_drake.hardware.limits import FR3
+    from ttp_drake.manipulation.joint_planner import rrt_connect
+
+    panda_arm = motions.arm_model()
+    fr3 = motions.arm_model(*motions.joint_range(FR3.q_min, FR3.q_max))
+    assert fr3.q_min[5] == FR3.q_min[5] and fr3.q_max[3] == FR3.q_max[3]
+    assert fr3.q_max[5] == motions.panda.Q_MAX[5]  # within the simulated Panda's stops
+    q = np.array(motions.panda.HOME_Q, float)
+    q[5] = 0.3
+    X = motions.tcp_pose(panda_arm, q)
+    assert motions.solve_ik(panda_arm, X, q)[5] == pytest.approx(0.3, abs=0.05)
+    try:
+        q_fr3 = motions.solve_ik(fr3, X, q)
+    except motions.IkFailed:
+        q_fr3 = None
+    if q_fr3 is not None:
+        assert np.all(q_fr3 >= np.asarray(fr3.q_min) - 1e-6) and np.all(q_fr3 <= np.asarray(fr3.q_max) + 1e-6)
+        assert motions.tcp_pose(fr3, q_fr3).translation() == pytest.approx(X.translation(), abs=2e-3)
+    # sampled joint moves keep to the range too (short straight moves only: it must sample)
+    a = np.array(motions.panda.HOME_Q, float)
+    b = a + [1.2, 0.0, 0.0, 0.0, 0.0, 0.6, 0.0]
+    path = rrt_connect(a, b, lambda q: True, lambda q0, q1: float(np.max(np.abs(q1 - q0))) < 0.5,
+                       q_min=fr3.q_min, q_max=fr3.q_max)
+    assert path is not None and len(path) > 2
+    inner = np.array(path[1:-1])
+    assert np.all(inner >= np.asarray(fr3.q_min)) and np.all(inner <= np.asarray(fr3.q_max))
+    # and a plan's margin is measured against the robot's range
+    margin = P.joint_margin_rad([motions.Waypoint(0.0, q, 0.0)], fr3.q_min, fr3.q_max)
+    assert margin == pytest.approx(0.3 - 0.5445)

@@ -27,6 +27,7 @@ from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
+from ttp_drake.hardware.limits import robot_limits
 from ttp_drake.manipulation import primitives as P
 from ttp_drake.manipulation.actions import action_model, plan_action, rack_target_W
 from ttp_drake.manipulation.grasps import rotation_of
@@ -86,7 +87,9 @@ def MakeClosedLoopDiagram(scenario: Scenario, policy: Policy, prompt: Prompt, me
     builder = DiagramBuilder()
     station = builder.AddNamedSystem("station", station or MakeStation(scenario, meshcat))
     perception, planner = add_planner(builder, station, scenario, policy, prompt)
-    workcell = Workcell()
+    # Plans keep to the joint ranges of the robot the scenario names (a Panda's or an FR3's).
+    limits = robot_limits(scenario.driver.robot)
+    workcell = Workcell(*motions.joint_range(limits.q_min, limits.q_max))
     # Grasps on the decided dish from the fused cloud; its IK is the workcell's (checked
     # against the kitchen with the dishwasher's joints of each decision).
     grasps = builder.AddSystem(GraspSelectorSystem(workcell.model))
@@ -171,26 +174,27 @@ def _advance(simulator: Simulator, t_s: float) -> None:
 RACK_STROKES = 3  # a slide whose grip slipped is finished by gripping the handle again
 
 def _finish_slide(parts: ClosedLoopDiagram, simulator: Simulator, cell: Workcell, rack_name: str,
-                  name: str, settle_s: float) -> str:
-    """Grip the handle again and slide on while the measured slide is short of the goal."""
+                  goal_m: float, name: str, settle_s: float) -> str:
+    """Grip the handle again and slide on while the measured slide is short of `goal_m`; the
+    step's name with what that took."""
     d, ctx = parts.diagram, simulator.get_mutable_context()
     i = 1 if rack_name == "top" else 2
-    goal = 0.0 if name.startswith("push") else P.RACK_PULL_M
+    done = name
     for stroke in range(2, RACK_STROKES + 1):
         out = float(d.GetOutputPort("dishwasher.state").Eval(ctx)[i])
-        if abs(out - goal) <= SLIDE_TOLERANCE_M:
+        if abs(out - goal_m) <= SLIDE_TOLERANCE_M:
             break
         q = d.GetOutputPort("panda.position_measured").Eval(ctx)
         model = cell.bind(d.GetOutputPort("dishwasher.state").Eval(ctx), hand_may_touch=True,
                           moved=f"{rack_name}_rack")
         try:
-            waypoints = motions.retime(P.move_rack(model, q, ctx.get_time(), rack_name, out, goal))
+            waypoints = motions.retime(P.move_rack(model, q, ctx.get_time(), rack_name, out, goal_m))
         except P.CannotExecute as e:  # left where it is; a placement there says if it matters
-            return f"{name.split(' (')[0]} (stopped {out:.2f} m out: {e})"
+            return f"{name} (stopped {out:.2f} m out: {e})"
         parts.controller.set_plan(parts.controller.GetMyMutableContextFromRoot(ctx), Plan(waypoints, name))
         _advance(simulator, waypoints[-1].t_s + settle_s)
-        name = f"{name.split(' (')[0]} ({stroke} strokes)"
-    return name
+        done = f"{name} ({stroke} strokes)"
+    return done
 
 
 def has_ground_truth(station) -> bool:
@@ -401,13 +405,15 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
             if a.kind == "toggle" and not has_ground_truth(parts.station):
                 _record_toggle(parts, ctx, perceived, a)
             elif a.kind == "toggle" and a.target in layout.RACKS:
-                name = _finish_slide(parts, simulator, cell, a.target, name, settle_s)
+                name = _finish_slide(parts, simulator, cell, a.target, 0.0 if was_open else P.RACK_PULL_M,
+                                     name, settle_s)
         except SimulationFailed as e:
             report.failure = f"step {t}: {a}: the simulation failed: {e}"
             break
         step = StepReport(t, str(a), name, ctx.get_time())
         # The check, from what is measured.
         target = None
+        missed = False  # the dish still seen where it was picked
         if a.kind == "toggle":
             dw_after = np.array(d.GetOutputPort("dishwasher.state").Eval(ctx), float)
             why = toggle_check(a, dw_after, was_open)
@@ -423,7 +429,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
                 why = (f"the {od.category} would not go down between the tines (set down "
                        f"{1 + len(P.SEAT_SHIFTS_M)} times): put back on the counter")
             elif seen_near(after, od.category, od.pose_W, MASK_RADIUS_M, on_counter=True):
-                why = f"the {od.category} is still seen where it was: the grasp missed"
+                why, missed = f"the {od.category} is still seen where it was: the grasp missed", True
             elif a.kind == "place":
                 fusion = parts.perception.fusion
                 X_WO = RigidTransform(rotation_of(target), target[:3]).GetAsMatrix4()
@@ -451,8 +457,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         if why and od is None and attempts[key] >= MAX_TOGGLE_ATTEMPTS:
             report.failure = f"step {t}: {a}: {attempts[key]} tries failed ({why})"
             break
-        retried = put_back or "still seen" in why  # the dish is still on the counter
-        if why and od is not None and retried and attempts[key] >= MAX_GRASP_ATTEMPTS:
+        if (missed or put_back) and attempts[key] >= MAX_GRASP_ATTEMPTS:  # still on the counter
             masks.append(DishMask(od.category, tuple(float(v) for v in od.pose_W[:2]),
                                   f"{attempts[key]} grasps missed" if not put_back
                                   else f"put back {attempts[key]} times"))

@@ -59,15 +59,15 @@ def _connect(tree: _Tree, q: np.ndarray, edge_clear) -> tuple[int, bool]:
 
 
 def rrt_connect(q_start, q_goal, clear: Callable[[np.ndarray], bool],
-                edge_clear: Callable[[np.ndarray, np.ndarray], bool], seed: int = 0
-                ) -> list[np.ndarray] | None:
+                edge_clear: Callable[[np.ndarray, np.ndarray], bool], seed: int = 0,
+                q_min=panda.Q_MIN, q_max=panda.Q_MAX) -> list[np.ndarray] | None:
     """Postures from q_start to q_goal (both included) whose straight joint moves all keep
     clear, or None if MAX_SAMPLES samples found none."""
     q_start, q_goal = np.asarray(q_start, float), np.asarray(q_goal, float)
     rng = np.random.default_rng(seed)
     # samples keep the margin the hardware's envelope keeps from the joint stops
-    lo = np.asarray(panda.Q_MIN, float) + panda.JOINT_MARGIN_RAD
-    hi = np.asarray(panda.Q_MAX, float) - panda.JOINT_MARGIN_RAD
+    lo = np.asarray(q_min, float) + panda.JOINT_MARGIN_RAD
+    hi = np.asarray(q_max, float) - panda.JOINT_MARGIN_RAD
     a, b = _Tree(q_start), _Tree(q_goal)
     swapped = False  # a grows from the goal
     for _ in range(MAX_SAMPLES):

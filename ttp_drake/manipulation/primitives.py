@@ -80,7 +80,8 @@ def _free_move(model, plan: list[motions.Waypoint], q_goal, width_m: float, spee
         if model.edge_clear(q_a, home) and model.edge_clear(home, q_goal):
             vias = [home, q_goal]
         else:
-            path = rrt_connect(q_a, q_goal, model.clear, model.edge_clear)
+            path = rrt_connect(q_a, q_goal, model.clear, model.edge_clear,
+                               q_min=model.q_min, q_max=model.q_max)
             if path is None:
                 raise CannotExecute(f"{what}: no collision-free joint move (straight, through home "
                                     "or sampled)")
@@ -754,10 +755,10 @@ DOOR_PINCH_SEEDS = (np.asarray(panda.HOME_Q), np.array([1.9, -1.6, -2.7, -1.1, -
                     *np.random.default_rng(0).uniform(panda.Q_MIN, panda.Q_MAX, size=(16, 7)))
 
 
-def joint_margin_rad(plan: list[motions.Waypoint]) -> float:
-    """How close the plan comes to a joint's stop."""
+def joint_margin_rad(plan: list[motions.Waypoint], q_min=panda.Q_MIN, q_max=panda.Q_MAX) -> float:
+    """How close the plan comes to an end of a joint's range."""
     q = np.array([w.q for w in plan], float)
-    return float(np.min(np.minimum(q - np.asarray(panda.Q_MIN), np.asarray(panda.Q_MAX) - q)))
+    return float(np.min(np.minimum(q - np.asarray(q_min), np.asarray(q_max) - q)))
 
 
 def close_door(model, q_start, t0_s: float, theta_now_rad: float = layout.DISHWASHER.door_open_rad
@@ -775,7 +776,7 @@ def close_door(model, q_start, t0_s: float, theta_now_rad: float = layout.DISHWA
         except CannotExecute as e:
             why = str(e)
             continue
-        margin = joint_margin_rad(plan)
+        margin = joint_margin_rad(plan, model.q_min, model.q_max)
         if margin >= DOOR_MARGIN_RAD:
             return plan
         if best is None or margin > best[0]:

@@ -55,14 +55,15 @@ class ReachSet:
 
 
 class Workcell:
-    """The arm's IK model and a collision checker on the kitchen + dishwasher + arm + hand."""
+    """The arm's IK model and a collision checker on the kitchen + dishwasher + arm + hand; plans
+    keep to the joint ranges q_min..q_max (the simulated Panda's by default)."""
 
-    def __init__(self):
+    def __init__(self, q_min=panda.Q_MIN, q_max=panda.Q_MAX):
         from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
 
         from ttp_drake.resources import model_path
 
-        self.model = motions.arm_model()
+        self.model = motions.arm_model(q_min, q_max)
         b = RobotDiagramBuilder(time_step=0.0)
         plant = b.plant()
         b.parser().AddModels(str(model_path("kitchen/kitchen.sdf")))

@@ -87,15 +87,30 @@ class ArmModel:
     # The same model also keeping the arm and the empty hand clear of the other dishes on
     # the counter: for the moves that reach for one of them.
     reaching: Callable[[], ArmModel] | None = None
+    # The joint ranges plans keep to (rad): the arm's stops, those of the robot on hardware
+    # where they are narrower (an FR3's joint 6 starts at 0.5445 rad, a Panda's at -0.0175).
+    q_min: tuple[float, ...] = panda.Q_MIN
+    q_max: tuple[float, ...] = panda.Q_MAX
 
 
-def arm_model() -> ArmModel:
-    """A plant with the arm welded at the layout's base and the hand on its flange."""
+def arm_model(q_min=panda.Q_MIN, q_max=panda.Q_MAX) -> ArmModel:
+    """A plant with the arm welded at the layout's base and the hand on its flange, planning
+    within the joint ranges q_min..q_max (within the simulated Panda's: `joint_range`)."""
     plant = MultibodyPlant(0.0)
     arm, hand = panda.add_panda(plant)
     plant.Finalize()
     return ArmModel(plant, plant.CreateDefaultContext(), arm,
-                    plant.GetFrameByName("panda_hand_tcp", hand))
+                    plant.GetFrameByName("panda_hand_tcp", hand),
+                    q_min=tuple(float(v) for v in q_min), q_max=tuple(float(v) for v in q_max))
+
+
+def joint_range(q_min, q_max) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """A robot's joint ranges within the simulated Panda's (whose stops the station has)."""
+    lo = np.maximum(np.asarray(q_min, float), panda.Q_MIN)
+    hi = np.minimum(np.asarray(q_max, float), panda.Q_MAX)
+    if np.any(lo >= hi):
+        raise ValueError(f"joint ranges {list(q_min)}..{list(q_max)} leave no range within the Panda's")
+    return tuple(lo.tolist()), tuple(hi.tolist())
 
 
 def tcp_pose(model: ArmModel, q) -> RigidTransform:
@@ -141,8 +156,9 @@ def _solve_ik(model: ArmModel, X_WG: RigidTransform, q_seed, pos_tol_m: float, r
     # bounds; where none is (a pose only the last of a joint's range reaches) it stays as found,
     # and the envelope refuses it on a real arm.
     m = panda.JOINT_MARGIN_RAD
-    lo, hi = np.add(panda.Q_MIN, m), np.subtract(panda.Q_MAX, m)
-    bounds = prog.AddBoundingBoxConstraint(panda.Q_MIN, panda.Q_MAX, q_var[arm_idx]).evaluator()
+    q_min, q_max = np.asarray(model.q_min, float), np.asarray(model.q_max, float)
+    lo, hi = q_min + m, q_max - m
+    bounds = prog.AddBoundingBoxConstraint(q_min, q_max, q_var[arm_idx]).evaluator()
     fingers = [i for i in range(plant.num_positions()) if i not in arm_idx]
     for i in fingers:
         prog.AddBoundingBoxConstraint(0.04, 0.04, q_var[i])
@@ -166,7 +182,7 @@ def _solve_ik(model: ArmModel, X_WG: RigidTransform, q_seed, pos_tol_m: float, r
                 guess[arm_idx] = np.clip(q, lo, hi)
                 prog.SetInitialGuess(q_var, guess)
                 inside = Solve(prog)
-                bounds.set_bounds(panda.Q_MIN, panda.Q_MAX)
+                bounds.set_bounds(q_min, q_max)
                 q_in = np.clip(np.asarray(inside.GetSolution(q_var))[arm_idx], lo, hi)  # (its tolerance)
                 # the same branch only (a dense path's next point must not jump), and clear
                 if (inside.is_success() and float(np.max(np.abs(q_in - q))) <= MAX_PATH_STEP_RAD
