@@ -316,6 +316,39 @@ except Exception as e:
 """
 
 
+@pytest.mark.timeout(30)
+def test_a_signal_wrapped_by_a_drivers_own_error_handler_still_ends_the_run_as_the_signal():
+    """The signal handler's exception surfaces wherever the main thread is: inside a driver's
+    own `except` (the hand driver reports what its gripper calls raise as its failure) it
+    comes out as that driver's failure, yet the run ends with the signal's status."""
+    from ttp_drake.hardware import stopping
+
+    class Arm:  # what `stopping` holds of a connected arm driver
+        robot = None
+
+        def __init__(self):
+            self.causes = []
+
+        def stop(self, cause):
+            self.causes.append(cause)
+
+        def close(self):
+            pass
+
+    arm = Arm()
+    stopping.register(arm)
+    try:
+        with pytest.raises(stopping.Interrupted) as caught, stopping.guarded():
+            try:
+                os.kill(os.getpid(), signal.SIGINT)
+                time.sleep(5.0)
+            except Exception as e:
+                raise stopping.FrankaError(f"the Franka hand failed: {e}") from None
+    finally:
+        stopping.unregister(arm)
+    assert caught.value.exit_code == 128 + signal.SIGINT and arm.causes == ["SIGINT received"]
+
+
 @pytest.mark.slow
 @pytest.mark.timeout(90)
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])

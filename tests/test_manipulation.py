@@ -144,6 +144,19 @@ def test_pick_and_place_plan_ends_open_above_the_target():
     held = X_release @ X_OG.inverse()
     assert held.translation() == pytest.approx(target[:3] + [0, 0, P.PLACE_DROP_M], abs=3e-3)
     assert plan[-1].width_m == P.OPEN_M
+    # its keyframes, in order, where the fingers close on the cup and open at its place, also
+    # once the plan is slowed down (`motions.retime`)
+    for played in (plan, motions.retime(plan, 0.2)):
+        names = ["pregrasp", "grasp", P.PINCH, "pinched", "lifted", "over the target", P.RELEASE, "opened",
+                 "clear"]
+        t = [motions.keyframe(played, n).t_s for n in names]
+        assert t == sorted(t) and t[0] > 2.0
+        k_pinch, k_release = (next(k for k, w in enumerate(played) if w.keyframe == n)
+                              for n in (P.PINCH, P.RELEASE))
+        assert played[k_pinch - 1].width_m == P.OPEN_M and played[k_pinch].width_m == 0.0
+        assert all(w.width_m == 0.0 for w in played[k_pinch:k_release + 1])
+        assert played[k_release + 1].width_m == P.OPEN_M
+    assert motions.keyframe(plan, P.RELEASE).q == pytest.approx(closed[-1].q)
 
 
 def test_rack_targets_follow_the_measured_slide():
@@ -287,9 +300,8 @@ def test_a_plate_set_down_again_is_lifted_off_what_it_sits_on_moved_across_and_l
     pose = _pose([0.30, -0.98, layout.COUNTER_TOP_Z_M + category(cat).half_extents_m[2]])
     target = rack_target_W("bottom", layout.candidates("bottom", cat)[1], P.RACK_PULL_M)
     q0 = np.array(motions.panda.HOME_Q)
-    from ttp_drake.closed_loop import release_time_s
     placed, _, _ = _first_place_plan(m, cat, pose, target, q0)
-    q_held = next(w.q for w in placed if w.t_s == release_time_s(placed))
+    q_held = motions.keyframe(placed, P.RELEASE).q
     X_place = motions.tcp_pose(m, q_held)
     X_stuck = RigidTransform(X_place.rotation(), X_place.translation() + [0, 0, 0.06])
     q_stuck = motions.solve_ik(m, X_stuck, q_held)
@@ -312,10 +324,9 @@ def test_a_plate_that_will_not_go_down_into_its_slot_is_put_back_where_it_was_pi
     cat = "big_plate"
     pose = _pose([0.30, -0.98, layout.COUNTER_TOP_Z_M + category(cat).half_extents_m[2]])
     target = rack_target_W("bottom", layout.candidates("bottom", cat)[1], P.RACK_PULL_M)
-    from ttp_drake.closed_loop import release_time_s
     placed, _, _ = _first_place_plan(m, cat, pose, target, np.array(motions.panda.HOME_Q))
-    q_held = next(w.q for w in placed if w.t_s == release_time_s(placed))
-    q_pinch = next(w.q for w in placed if w.width_m < 0.01)
+    q_held = motions.keyframe(placed, P.RELEASE).q
+    q_pinch = motions.keyframe(placed, P.PINCH).q
     X_place = motions.tcp_pose(m, q_held)
     X_stuck = RigidTransform(X_place.rotation(), X_place.translation() + [0, 0, 0.06])
     q_stuck = motions.solve_ik(m, X_stuck, q_held)

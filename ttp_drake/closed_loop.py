@@ -244,16 +244,6 @@ def _dish_at(parts: ClosedLoopDiagram, ctx, perceived: Perceived, a: Action) -> 
                key=lambda n: float(np.linalg.norm(truth[n].translation() - od.pose_W[:3])))
 
 
-def release_time_s(waypoints: list[motions.Waypoint]) -> float | None:
-    """When a plan that closes the fingers opens them again (its last closed waypoint), or
-    None for a plan that never closes them and opens them after."""
-    closed = next((k for k, w in enumerate(waypoints) if w.width_m < 0.01), None)
-    if closed is None:
-        return None
-    opened = next((k for k in range(closed, len(waypoints)) if waypoints[k].width_m > 0.01), None)
-    return None if opened is None else waypoints[opened - 1].t_s
-
-
 def seat_in_tines(simulator: Simulator, controller: PlanPlayer,
                   q_measured: Callable[[], np.ndarray], model, plan: list[motions.Waypoint],
                   category_name: str) -> tuple[list[motions.Waypoint], int, bool]:
@@ -264,7 +254,7 @@ def seat_in_tines(simulator: Simulator, controller: PlanPlayer,
     whether the plate went down where it was sent.)"""
     ctx = simulator.get_mutable_context()
     ctrl_ctx = controller.GetMyMutableContextFromRoot(ctx)
-    q_held = next(w.q for w in plan if abs(w.t_s - ctx.get_time()) < 1e-9)
+    q_held = motions.keyframe(plan, P.RELEASE).q
     X_release = X_goal = motions.tcp_pose(model, q_held)
     def stalled() -> bool:
         q_meas = np.asarray(q_measured(), float)
@@ -279,9 +269,9 @@ def seat_in_tines(simulator: Simulator, controller: PlanPlayer,
         except P.CannotExecute:
             return plan, n, False
         controller.set_plan(ctrl_ctx, Plan(plan, "set down again"))
-        t_release = release_time_s(plan)
-        _advance(simulator, t_release)
-        q_held = next(w.q for w in plan if w.t_s == t_release)
+        release = motions.keyframe(plan, P.RELEASE)
+        _advance(simulator, release.t_s)
+        q_held = release.q
         X_goal = motions.tcp_pose(model, q_held)
     return plan, len(P.SEAT_SHIFTS_M), not stalled()
 
@@ -385,12 +375,12 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         parts.controller.set_plan(ctrl_ctx, Plan(waypoints, name))
         held_m = None  # the fingers' width just before they open over the dish's place
         put_back = False  # a plate that would not go down into its slot, taken back to the counter
-        t_release = None if a.kind == "toggle" else release_time_s(waypoints)
+        release = None if a.kind == "toggle" else motions.keyframe(waypoints, P.RELEASE)
         try:
-            if t_release is not None:
-                _advance(simulator, t_release)
+            if release is not None:
+                _advance(simulator, release.t_s)
                 if a.kind == "place" and od.category in layout.IN_TINES:
-                    q_pinch = next(w.q for w in waypoints if w.width_m < 0.01)
+                    q_pinch = motions.keyframe(waypoints, P.PINCH).q
                     waypoints, reseated, seated = seat_in_tines(simulator, parts.controller, measured_q,
                                                                 model, waypoints, od.category)
                     if reseated:

@@ -16,7 +16,9 @@ between the start of the carry (the hand first turning away from its pick orient
 the end of the descent over its slot, just before the hand opens; `hand_turn_about_axis_rad`,
 how far the hand itself turned about that axis over that span; `set_down_again` (plates), how
 many times the closed loop's seat check (`closed_loop.seat_in_tines`, on the measured joints)
-set the plate down again because it sat on a tine's top; `error_mm` and `offset_mm`,
+set the plate down again because it sat on a tine's top, and `seated`, whether it then went
+down where it was sent (the closed loop puts a plate that did not back on the counter; here
+it is let go where it is); `error_mm` and `offset_mm`,
 the dish from its candidate pose 1 s after the release; `ended_in` (`closed_loop.where_is`);
 `in_place`: in the rack within IN_PLACE_M of its candidate (a plate standing in its slot
 leans on a tine: 8-21 mm). A slot leaves a big plate about 2 degrees of twist.
@@ -100,7 +102,7 @@ def run_sequence(category_name: str, rack_name: str, dishes: int, yaw_deg: float
     from pydrake.systems.analysis import Simulator
     from pydrake.systems.framework import DiagramBuilder
 
-    from ttp_drake.closed_loop import release_time_s, seat_in_tines, where_is
+    from ttp_drake.closed_loop import seat_in_tines, where_is
     from ttp_drake.manipulation import grasps as G
     from ttp_drake.manipulation import primitives as P
     from ttp_drake.manipulation.actions import plan_place, rack_target_W
@@ -161,18 +163,17 @@ def run_sequence(category_name: str, rack_name: str, dishes: int, yaw_deg: float
             rows.append({**row, "outcome": "cannot_execute", "reason": str(e)})
             continue
         plan = motions.retime(plan, speed)
-        closed = next(k for k, w in enumerate(plan) if w.width_m < 0.01)
-        t_release = release_time_s(plan)
+        t_release = motions.keyframe(plan, P.RELEASE).t_s
         controller.set_plan(controller.GetMyMutableContextFromRoot(ctx), Plan(plan, "place"))
         carry = _Carry(plant, pctx, plant.GetBodyByName("body", plant.GetModelInstanceByName(dish.name)))
-        sim.AdvanceTo(plan[closed].t_s)
+        sim.AdvanceTo(motions.keyframe(plan, P.PINCH).t_s)
         dt_s = 0.01
         while ctx.get_time() < t_release - 1e-9:
             sim.AdvanceTo(min(ctx.get_time() + dt_s, t_release))
             carry.watch(dt_s)
         twist = carry.twist_deg()
         if category_name in layout.IN_TINES:
-            plan, row["set_down_again"] = seat_in_tines(
+            plan, row["set_down_again"], row["seated"] = seat_in_tines(
                 sim, controller, lambda: plant.GetPositions(pctx, arm), model, plan, category_name)
         sim.AdvanceTo(plan[-1].t_s + 1.0)
         p = dish_poses(station, ctx)[dish.name].translation()

@@ -92,8 +92,8 @@ def run(args) -> dict:
 
     start = dish_poses(station, ctx)
     t2 = time.perf_counter()
-    motions.run_waypoints(sim, station, [w for w in waypoints if w.t_s <= args.duration]
-                          + [motions.Waypoint(args.duration, *motions.interpolate(waypoints, args.duration))],
+    last = motions.Waypoint(args.duration, *motions.sample(motions.trajectory(waypoints), args.duration))
+    motions.run_waypoints(sim, station, [w for w in waypoints if w.t_s <= args.duration] + [last],
                           monitor=at_decisions)
     wall_s = time.perf_counter() - t2
     sim_s = ctx.get_time()

@@ -89,11 +89,14 @@ def guarded() -> Iterator[None]:
     simulated station) nothing changes: Ctrl-C is a KeyboardInterrupt, SIGTERM a SystemExit,
     exceptions pass unchanged. The CLI runs every command in one."""
 
+    received: list[int] = []
+
     def on_signal(signum, frame):
         if not _ACTIVE:
             if signum == signal.SIGINT:
                 raise KeyboardInterrupt
             raise SystemExit(128 + signum)
+        received.append(signum)
         stop_all(f"{signal.Signals(signum).name} received")
         raise Interrupted(signum)
 
@@ -102,9 +105,13 @@ def guarded() -> Iterator[None]:
     previous = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)} if main else {}
     try:
         yield
-    except Interrupted:
-        raise
     except BaseException as e:  # a driver's FrankaError, Ctrl-C, anything from the diagram
+        if received:
+            # The handler's exception is raised wherever the main thread is, maybe inside a
+            # driver's own `except`, which reports it as its failure: the signal is the cause.
+            if isinstance(e, Interrupted):
+                raise
+            raise Interrupted(received[0]) from None
         if not _ACTIVE:
             raise
         cause = str(e) if isinstance(e, FrankaError) else one_line(e)

@@ -62,7 +62,8 @@ def closed_loop_plans(model: motions.ArmModel, q_home) -> list[tuple[str, list[m
 
 def plan_speed(waypoints: list[motions.Waypoint], dt_s: float = 0.01) -> float:
     t = np.arange(waypoints[0].t_s, waypoints[-1].t_s, dt_s)
-    q = np.array([motions.interpolate(waypoints, x)[0] for x in t])
+    traj = motions.trajectory(waypoints)
+    q = np.array([motions.sample(traj, x)[0] for x in t])
     return float(np.max(np.abs(np.diff(q, axis=0)))) / dt_s
 
 
@@ -90,7 +91,8 @@ def track(scenario, robot, gripper, name: str, waypoints: list[motions.Waypoint]
         sim.AdvanceTo(settle_s)
         t0 = ctx.get_time()
         shifted = [dataclasses.replace(w, t_s=w.t_s - waypoints[0].t_s + t0) for w in waypoints]
-        ctrl.set_plan(ctrl.GetMyMutableContextFromRoot(ctx), Plan(shifted, name))
+        plan = Plan(shifted, name)
+        ctrl.set_plan(ctrl.GetMyMutableContextFromRoot(ctx), plan)
         now, preview = [], []
         rt0, w0 = robot.state.time.to_sec(), time.monotonic()
         while ctx.get_time() < shifted[-1].t_s + settle_s:
@@ -100,8 +102,8 @@ def track(scenario, robot, gripper, name: str, waypoints: list[motions.Waypoint]
             st = robot.state
             t = driver.diagram_time(st.time.to_sec())
             q = np.asarray(st.q)
-            now.append(np.abs(q - motions.interpolate(shifted, t)[0]))
-            preview.append(np.abs(q - motions.interpolate(shifted, t - STREAM_PREVIEW_S)[0]))
+            now.append(np.abs(q - motions.sample(plan.trajectory, t)[0]))
+            preview.append(np.abs(q - motions.sample(plan.trajectory, t - STREAM_PREVIEW_S)[0]))
         rate = (robot.state.time.to_sec() - rt0) / (time.monotonic() - w0)
     finally:
         driver.stop("the plan is done")

@@ -3,9 +3,11 @@ rack by its handle, open the door by its handle.
 
 Each primitive is a plain function from where the arm is (`q_start`, at `t0_s`) and what
 perception and the dishwasher's joints say to a list of `motions.Waypoint`s (the joints and
-hand width to reach at each time) that `PlanPlayer` plays. Cartesian segments that
-must stay straight (descents, lifts, pulls) are dense IK paths; free moves are rest-to-rest
-smoothsteps between IK solutions. A primitive the arm cannot do raises `CannotExecute`
+hand width to reach at each time) that `PlanPlayer` plays as a Drake trajectory. It is built
+as named keyframes (`keyframes.Keyframes`: the pre-grasp, the pinch, the release, ...), each
+reached a set time after the one before. Cartesian segments that must stay straight
+(descents, lifts, pulls) are dense IK paths; free moves are rest-to-rest cubics between IK
+solutions. A primitive the arm cannot do raises `CannotExecute`
 saying why, so the caller reports it instead of pretending.
 """
 
@@ -21,6 +23,7 @@ from pydrake.math import RigidTransform, RotationMatrix
 from ttp_drake.manipulation.clearance import holding_clear, palm_clear
 from ttp_drake.manipulation.grasps import Grasp, yaw_of
 from ttp_drake.manipulation.joint_planner import rrt_connect
+from ttp_drake.manipulation.keyframes import PINCH, RELEASE, CannotExecute, Keyframes
 from ttp_drake.scene import motions, panda
 from ttp_drake.scene.dishes import wall_flare_rad
 from ttp_drake.scene.dishwasher import DOOR_HANDLE_GAP_M, HANDLE_BAR_M, RACK_HANDLE_GAP_M, RACK_WIRE_M
@@ -45,10 +48,6 @@ RACK_PULL_M = layout.rack("top").travel_m - 0.005
 R_WG_FORWARD_BAR = RotationMatrix(np.array([[0, 0, 1.0], [1.0, 0, 0], [0, 1.0, 0]]))
 
 
-class CannotExecute(RuntimeError):
-    """The arm cannot carry out this action (unreachable, or a motion not built)."""
-
-
 def _ik(model, X: RigidTransform, q_seed, what: str) -> np.ndarray:
     try:
         return motions.solve_ik(model, X, q_seed)
@@ -67,13 +66,13 @@ def _move_s(q_a, q_b, speed_rad_s: float = 1.0, min_s: float = 0.6) -> float:
     return max(min_s, float(np.max(np.abs(np.asarray(q_b) - np.asarray(q_a)))) / speed_rad_s)
 
 
-def _free_move(model, plan: list[motions.Waypoint], q_goal, width_m: float, speed_rad_s: float = 1.0,
+def _free_move(model, k: Keyframes, name: str, q_goal, width_m: float, speed_rad_s: float = 1.0,
                min_s: float = 0.6, what: str = "free move") -> None:
-    """Append a rest-to-rest joint move from the plan's last posture to `q_goal`: straight in
-    joint space when that keeps the arm clear of the kitchen (`model.edge_clear`), else through
-    the home posture (in front of the arm, above everything), else along the postures a
-    seeded RRT-Connect finds."""
-    q_a, q_goal = np.asarray(plan[-1].q, float), np.asarray(q_goal, float)
+    """Append a rest-to-rest joint move from the plan's last posture to `q_goal` (keyframe
+    `name`): straight in joint space when that keeps the arm clear of the kitchen
+    (`model.edge_clear`), else through the home posture (in front of the arm, above
+    everything), else along the postures a seeded RRT-Connect finds."""
+    q_a, q_goal = np.asarray(k.q, float), np.asarray(q_goal, float)
     vias = [q_goal]
     if model.edge_clear is not None and not model.edge_clear(q_a, q_goal):
         home = np.asarray(panda.HOME_Q)
@@ -86,10 +85,12 @@ def _free_move(model, plan: list[motions.Waypoint], q_goal, width_m: float, spee
                 raise CannotExecute(f"{what}: no collision-free joint move (straight, through home "
                                     "or sampled)")
             vias = path[1:]
-    t = plan[-1].t_s
+    moves, t, q_prev = [], k.t_s, q_a
     for q in vias:
-        t += _move_s(plan[-1].q, q, speed_rad_s, min_s)
-        plan.append(W(t, q, width_m))
+        t += _move_s(q_prev, q, speed_rad_s, min_s)
+        moves.append(W(t, q, width_m))
+        q_prev = q
+    k.reach(name, moves)
 
 
 def _X_WO(pose_W) -> RigidTransform:
@@ -245,7 +246,7 @@ def _first_branch(model, X: RigidTransform, q_first, build):
     raise errors[0]
 
 
-def _pick(model, q_start, t0_s: float, grasp: Grasp, X_lift: RigidTransform) -> list[motions.Waypoint]:
+def _pick(model, q_start, t0_s: float, grasp: Grasp, X_lift: RigidTransform) -> Keyframes:
     """To the pre-grasp (through the home posture when the arm is far from it: a straight joint
     move from a folded pose, after a rack or the door, can sweep the hand through the
     dishes), keeping clear of the other counter dishes (`model.reaching`), straight down,
@@ -253,16 +254,13 @@ def _pick(model, q_start, t0_s: float, grasp: Grasp, X_lift: RigidTransform) -> 
     reaching = model.reaching() if model.reaching else model
 
     def build(q_pre):
-        plan = [W(t0_s, np.asarray(q_start, float), OPEN_M)]
+        k = Keyframes(q_start, OPEN_M, t0_s)
         if float(np.max(np.abs(q_pre - np.asarray(q_start)))) > FAR_RAD:
-            _free_move(reaching, plan, panda.HOME_Q, OPEN_M, what="to the home posture")
-        _free_move(reaching, plan, q_pre, OPEN_M, what="to the pre-grasp")
-        t = plan[-1].t_s
-        plan += _line(model, grasp.X_WPre, grasp.X_WG, q_pre, t, t + 1.0, OPEN_M, "grasp descent")
-        t += 1.0
-        plan += [W(t + 0.6, plan[-1].q, 0.0), W(t + 1.0, plan[-1].q, 0.0)]  # pinch, settle
-        t += 1.0
-        return plan + _line(model, grasp.X_WG, X_lift, plan[-1].q, t, t + 1.2, 0.0, "lift")
+            _free_move(reaching, k, "home", panda.HOME_Q, OPEN_M, what="to the home posture")
+        _free_move(reaching, k, "pregrasp", q_pre, OPEN_M, what="to the pre-grasp")
+        k.line("grasp", model, grasp.X_WPre, grasp.X_WG, 1.0, OPEN_M, "grasp descent")
+        k.hold(PINCH, 0.6, 0.0).hold("pinched", 0.4)
+        return k.line("lifted", model, grasp.X_WG, X_lift, 1.2, 0.0, "lift")
 
     return _first_branch(model, grasp.X_WPre, grasp.q_pre, build)
 
@@ -321,22 +319,18 @@ def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str
                             max(tilt_rad(X_lift @ X_GO), tilt_rad(X_place @ X_GO)) + CARRY_TILT_SLACK_RAD)
 
     def build(q_above):
-        plan = list(picked)
+        k = Keyframes.after(picked.waypoints)
         # The plate's lowest point at the top of the approach is above_m + the drop over the floor.
         arrive = _arrive_from_above(model, q_above, approach[0], X_OG.inverse(), category_name,
                                     -(above_m + variant.drop_m)) if category_name in layout.IN_TINES else []
         q_arrive = arrive[0].q if arrive else q_above
-        _free_move(carrying, plan, q_arrive, 0.0, 0.8, 1.5, "carrying over the target")
-        if arrive:
-            t_high = plan[-1].t_s
-            plan += [replace(w, t_s=w.t_s + t_high) for w in arrive[1:]]
-        t = plan[-1].t_s
-        for X_a, X_b in zip(approach, approach[1:]):
-            plan += _line(model, X_a, X_b, plan[-1].q, t, t + 1.2, 0.0, "placing")
-            t += 1.2
-        return plan + let_go(model, X_place, plan[-1].q, t, beside)
+        _free_move(carrying, k, "over the target", q_arrive, 0.0, 0.8, 1.5, "carrying over the target")
+        k.then("above the release", arrive[1:])
+        for i, (X_a, X_b) in enumerate(zip(approach, approach[1:])):
+            k.line(RELEASE if i == len(approach) - 2 else "", model, X_a, X_b, 1.2, 0.0, "placing")
+        return let_go(model, X_place, k, beside)
 
-    q_above = _ik(model, approach[0], picked[-1].q, "over the target")
+    q_above = _ik(model, approach[0], picked.q, "over the target")
     return _first_branch(model, approach[0], q_above, build)
 
 
@@ -352,18 +346,16 @@ def back_off_direction(X_place: RigidTransform, beside: Sequence[tuple[np.ndarra
     return back
 
 
-def let_go(model, X_place: RigidTransform, q_place, t0_s: float,
+def let_go(model, X_place: RigidTransform, k: Keyframes,
            beside: Sequence[tuple[np.ndarray, np.ndarray]] = ()) -> list[motions.Waypoint]:
-    """From the release pose: open the fingers, back off (`back_off_direction`), then up."""
-    q = np.asarray(q_place, float)
-    plan = [W(t0_s + 0.5, q, OPEN_M), W(t0_s + 0.7, q, OPEN_M)]
-    t = t0_s + 0.7
+    """From the release pose (where plan `k` ends): open the fingers, back off
+    (`back_off_direction`), then up; the whole plan."""
+    k.hold("opened", 0.5, OPEN_M).hold("", 0.2)
     back = back_off_direction(X_place, beside)
     X_off = RigidTransform(X_place.rotation(), X_place.translation() + 0.10 * back)
-    plan += _line(model, X_place, X_off, plan[-1].q, t, t + 0.8, OPEN_M, "backing off")
-    t += 0.8
+    k.line("backed off", model, X_place, X_off, 0.8, OPEN_M, "backing off")
     X_up = RigidTransform(X_place.rotation(), X_off.translation() + [0, 0, 0.10])
-    return plan + _line(model, X_off, X_up, plan[-1].q, t, t + 0.6, OPEN_M, "up")
+    return k.line("clear", model, X_off, X_up, 0.6, OPEN_M, "up").waypoints
 
 
 # A plate that comes down on a tine's top instead of between two rows stops the hand above
@@ -388,12 +380,12 @@ def reseat(model, q_held, q_measured, t0_s: float, X_place: RigidTransform, dy_m
     X_lift = RigidTransform(R, X_now.translation() + [0.0, 0.0, SEAT_LIFT_M])
     X_shift = RigidTransform(R, [*(X_place.translation()[:2] + [0.0, dy_m]), X_lift.translation()[2]])
     X_goal = RigidTransform(R, X_place.translation() + [0.0, dy_m, 0.0])
-    plan = [W(t0_s, np.asarray(q_held, float), 0.0)]
-    plan += _line(model, motions.tcp_pose(model, q_held), X_lift, plan[-1].q, t0_s, t0_s + 0.8, 0.0,
-                  "lifting the dish off what it sits on")
-    plan += _line(model, X_lift, X_shift, plan[-1].q, t0_s + 0.8, t0_s + 1.3, 0.0, "across the slot")
-    plan += _line(model, X_shift, X_goal, plan[-1].q, t0_s + 1.3, t0_s + 2.5, 0.0, "down again")
-    return plan + let_go(model, X_goal, plan[-1].q, plan[-1].t_s)
+    k = Keyframes(q_held, 0.0, t0_s)
+    k.line("lifted", model, motions.tcp_pose(model, q_held), X_lift, 0.8, 0.0,
+           "lifting the dish off what it sits on")
+    k.line("across", model, X_lift, X_shift, 0.5, 0.0, "across the slot")
+    k.line(RELEASE, model, X_shift, X_goal, 1.2, 0.0, "down again")
+    return let_go(model, X_goal, k)
 
 
 def put_back(model, q_measured, t0_s: float, category_name: str, pose_W, q_pinch) -> list[motions.Waypoint]:
@@ -410,15 +402,13 @@ def put_back(model, q_measured, t0_s: float, category_name: str, pose_W, q_pinch
     X_GO = held_X_OG(category_name, pose_W, X_pinch).inverse()
     carrying = kept_upright(model.holding(category_name, X_GO) if model.holding else model, X_GO,
                             max(tilt_rad(X_now @ X_GO), tilt_rad(X_pinch @ X_GO)) + CARRY_TILT_SLACK_RAD)
-    plan = [W(t0_s, np.asarray(q_measured, float), 0.0)]
-    plan += _line(model, X_now, X_out, plan[-1].q, t0_s, t0_s + 1.2, 0.0, "out of the rack")
-    _free_move(carrying, plan, _ik(model, X_over, q_pinch, "over where it was picked"), 0.0, 0.8, 1.5,
-               "carrying it back")
-    t = plan[-1].t_s
-    plan += _line(model, X_over, X_down, plan[-1].q, t, t + 1.0, 0.0, "setting it down")
-    t += 1.0
-    plan += [W(t + 0.5, plan[-1].q, OPEN_M), W(t + 0.7, plan[-1].q, OPEN_M)]
-    return plan + _line(model, X_down, X_over, plan[-1].q, t + 0.7, t + 1.5, OPEN_M, "up again")
+    k = Keyframes(q_measured, 0.0, t0_s)
+    k.line("out of the rack", model, X_now, X_out, 1.2, 0.0, "out of the rack")
+    _free_move(carrying, k, "over the pick", _ik(model, X_over, q_pinch, "over where it was picked"), 0.0,
+               0.8, 1.5, "carrying it back")
+    k.line(RELEASE, model, X_over, X_down, 1.0, 0.0, "setting it down")
+    k.hold("opened", 0.5, OPEN_M).hold("", 0.2)
+    return k.line("clear", model, X_down, X_over, 0.8, OPEN_M, "up again").waypoints
 
 
 # A plate is carried to above every dish its rack may hold before it comes down over its
@@ -506,15 +496,12 @@ def pick_and_drop_in_sink(model, q_start, t0_s: float, grasp: Grasp, category_na
     """Pick the dish and let it go above the sink."""
     X_drop = sink_drop_pose(pose_W, grasp.X_WG)
     X_lift = RigidTransform(grasp.X_WG.rotation(), grasp.X_WG.translation() + [0, 0, 0.2])
-    plan = _pick(model, q_start, t0_s, grasp, X_lift)
-    t = plan[-1].t_s
-    q_drop = _ik(model, X_drop, plan[-1].q, "over the sink")
+    k = _pick(model, q_start, t0_s, grasp, X_lift)
+    q_drop = _ik(model, X_drop, k.q, "over the sink")
     X_GO = grasp.X_WG.inverse() @ _X_WO(pose_W)
-    _free_move(model.holding(category_name, X_GO) if model.holding else model, plan, q_drop, 0.0, 0.8, 1.0,
-               "carrying over the sink")
-    t = plan[-1].t_s
-    plan += [W(t + 0.5, q_drop, OPEN_M), W(t + 1.0, q_drop, OPEN_M)]
-    return plan
+    _free_move(model.holding(category_name, X_GO) if model.holding else model, k, RELEASE, q_drop, 0.0,
+               0.8, 1.0, "carrying over the sink")
+    return k.hold("opened", 0.5, OPEN_M).hold("", 0.5).waypoints
 
 
 def rack_bar_W(rack_name: str, out_m: float) -> np.ndarray:
@@ -570,38 +557,33 @@ def move_rack(model, q_start, t0_s: float, rack_name: str, out_now_m: float, out
             except CannotExecute:
                 if reach_m == HANDLE_REACHES_M[-1]:
                     raise
-        plan = [W(t0_s, np.asarray(q_start, float), width)]
-        _free_move(model, plan, qa, width, what=f"to the {rack_name} rack handle")
-        t = plan[-1].t_s
-        plan += _line(model, X_pre, X_grip, qa, t, t + 0.8, width, "to the handle")
-        t += 0.8
+        k = Keyframes(q_start, width, t0_s)
+        _free_move(model, k, "before the handle", qa, width, what=f"to the {rack_name} rack handle")
+        k.line("at the handle", model, X_pre, X_grip, 0.8, width, "to the handle")
         if pulling:
-            plan += [W(t + 0.5, plan[-1].q, 0.0), W(t + 0.8, plan[-1].q, 0.0)]
-            t += 0.8
+            k.hold(PINCH, 0.5, 0.0).hold("pinched", 0.3)
         dur = 1.0 + 5.0 * abs(out_goal_m - out_now_m)  # slowly: a pulled bar is held by friction alone
-        plan += _line(model, X_grip, X_goal, plan[-1].q, t, t + dur, 0.0, f"sliding the {rack_name} rack")
-        t += dur
+        k.line("slid", model, X_grip, X_goal, dur, 0.0, f"sliding the {rack_name} rack")
         # A pulled bar is let go; pushing fingertips stay closed: opened against the bar they
         # close round it, and backing off then pulled the rack out again.
         off = BAR_OPEN_M if pulling else 0.0
-        plan += [W(t + 0.4, plan[-1].q, off)]
-        t += 0.4
+        k.hold("let go", 0.4, off)
         # Back off until the fingertips clear the bar (2.1 cm at least); near the base, where a
         # rack pulled out ends, the arm reaches only so far, so the shortest that works.
         for back_m in (0.03, 0.025, 0.022):
             X_back = RigidTransform(R, X_goal.translation() - back_m * approach)
             try:
-                plan += _line(model, X_goal, X_back, plan[-1].q, t, t + 0.5, off, "off the handle")
+                k.line("off the handle", model, X_goal, X_back, 0.5, off, "off the handle")
                 break
             except CannotExecute:
                 if back_m == 0.022:
                     raise
         X_up = RigidTransform(R, X_back.translation() - 0.04 * approach + [0, 0, 0.04])
         try:  # further away and up, where the arm reaches (a rack pulled out ends close to the base)
-            plan += _line(model, X_back, X_up, plan[-1].q, t + 0.5, t + 1.0, off, "up from the handle")
+            k.line("clear", model, X_back, X_up, 0.5, off, "up from the handle")
         except CannotExecute:
             pass
-        return plan
+        return k.waypoints
 
     return _first_branch(model, X_grip, q_grip, build)
 
@@ -638,17 +620,15 @@ def door_lift_pose(theta_rad: float) -> RigidTransform:
 
 
 def _pinch_door_bar(model, q_start, t0_s: float, X_grip: RigidTransform, seed=panda.HOME_Q
-                    ) -> list[motions.Waypoint]:
+                    ) -> Keyframes:
     """To 10 cm back along the approach of a grip on the door's handle bar (on the IK branch
     nearest `seed`, on which the door's arc then stays), in, and pinch."""
     X_pre = RigidTransform(X_grip.rotation(), X_grip.translation() - 0.10 * X_grip.rotation().matrix()[:, 2])
     qa = _ik(model, X_pre, seed, "door handle")
-    plan = [W(t0_s, np.asarray(q_start, float), OPEN_M)]
-    _free_move(model, plan, qa, BAR_OPEN_M, what="to the door handle")
-    t = plan[-1].t_s
-    plan += _line(model, X_pre, X_grip, qa, t, t + 1.0, BAR_OPEN_M, "onto the door handle")
-    t += 1.0
-    return plan + [W(t + 0.8, plan[-1].q, 0.0), W(t + 1.3, plan[-1].q, 0.0)]
+    k = Keyframes(q_start, OPEN_M, t0_s)
+    _free_move(model, k, "before the handle", qa, BAR_OPEN_M, what="to the door handle")
+    k.line("at the handle", model, X_pre, X_grip, 1.0, BAR_OPEN_M, "onto the door handle")
+    return k.hold(PINCH, 0.8, 0.0).hold("pinched", 0.5)
 
 
 def open_door(model, q_start, t0_s: float, pull_rad: float = DOOR_PULL_RAD) -> list[motions.Waypoint]:
@@ -664,34 +644,30 @@ def open_door(model, q_start, t0_s: float, pull_rad: float = DOOR_PULL_RAD) -> l
         tip = np.array([d.front_x_m, 0, d.hinge_z_m]) + s_m * u - depth_m * n
         return RigidTransform(R_down, tip + [0, 0, 0.01])
 
-    plan = _pinch_door_bar(model, q_start, t0_s, door_handle_pose(0.0))
-    t = plan[-1].t_s
-    q = plan[-1].q
+    k = _pinch_door_bar(model, q_start, t0_s, door_handle_pose(0.0))
+    q, t, ride = k.q, k.t_s, []
     for i in range(1, 9):  # the grasp rides the door's rotation
         q = _ik(model, door_handle_pose(pull_rad * i / 8), q, "pulling the door")
-        plan.append(W(t + 2.0 * motions.smooth_time(i / 8), q, 0.0, smooth=False))
-    t += 2.5
+        ride.append(W(t + 2.0 * motions.smooth_time(i / 8), q, 0.0, smooth=False))
+    k.reach("pulled open", ride).hold("let go", 0.5, BAR_OPEN_M)
     X_rel = door_handle_pose(pull_rad)
-    plan.append(W(t, q, BAR_OPEN_M))  # let go
     top_edge = X_WDoor(pull_rad) @ np.array([0, 0, d.door_length_m])
     X_up = RigidTransform(X_rel.rotation(), X_rel.translation() + [0, 0, 0.10])
     X_touch = on_inner_face(pull_rad, depth_m=0.0)
     X_above = RigidTransform(R_down, [X_touch.translation()[0], 0, top_edge[2] + 0.14])
-    plan += _line(model, X_rel, X_up, q, t, t + 0.8, BAR_OPEN_M, "off the handle")
-    q_above = _ik(model, X_above, plan[-1].q, "over the door")
-    plan.append(W(t + 0.8, plan[-1].q, 0.0))
-    _free_move(model, plan, q_above, 0.0, what="over the door")
-    t = plan[-1].t_s
-    plan += _line(model, X_above, X_touch, plan[-1].q, t, t + 1.0, 0.0, "onto the door")
-    q, t = plan[-1].q, t + 1.0
+    k.line("off the handle", model, X_rel, X_up, 0.8, BAR_OPEN_M, "off the handle")
+    q_above = _ik(model, X_above, k.q, "over the door")
+    k.hold("fingers closed", 0.0, 0.0)
+    _free_move(model, k, "over the door", q_above, 0.0, what="over the door")
+    k.line("on the door", model, X_above, X_touch, 1.0, 0.0, "onto the door")
+    q, t, push = k.q, k.t_s, []
     for i in range(1, 17):  # push along the arc, down to flat
         q = _ik(model, on_inner_face(pull_rad + (1.5 - pull_rad) * i / 16), q, "pushing the door")
-        plan.append(W(t + 3.0 * motions.smooth_time(i / 16), q, 0.0, smooth=False))
-    t += 3.0
+        push.append(W(t + 3.0 * motions.smooth_time(i / 16), q, 0.0, smooth=False))
+    k.reach("pushed flat", push)
     X_end = on_inner_face(1.5)
     X_clear = RigidTransform(R_down, X_end.translation() + [0, 0, 0.25])
-    plan += _line(model, X_end, X_clear, q, t + 0.3, t + 1.3, 0.0, "up from the door")
-    return plan
+    return k.line("clear", model, X_end, X_clear, 1.0, 0.0, "up from the door", start_s=0.3).waypoints
 
 
 DOOR_RELEASE_RAD = 0.80  # the handle grip lifts the door up to here (past it the wrist runs
@@ -796,23 +772,19 @@ def _close_door(model, q_start, t0_s: float, theta_now_rad: float, seed) -> list
     X_over = RigidTransform(X_back.rotation(), X_back.translation() + [0, 0, 0.14])
     if theta0 <= DOOR_RELEASE_RAD + DOOR_LIFTED_RAD:
         # A door already up to the release (a try that stopped there): pushed from where it is.
-        plan = [W(t0_s, np.asarray(q_start, float), BAR_OPEN_M)]
+        k = Keyframes(q_start, BAR_OPEN_M, t0_s)
     else:
-        plan = _pinch_door_bar(model, q_start, t0_s, door_lift_pose(theta0), seed)
-        t = plan[-1].t_s
-        q = plan[-1].q
-        plan += _ride_door(model, q, t, door_lift_pose, theta0, DOOR_RELEASE_RAD, n, "lifting the door")
-        t, q = plan[-1].t_s, plan[-1].q
-        plan.append(W(t + 0.5, q, BAR_OPEN_M))  # let go
-        t += 0.5
+        k = _pinch_door_bar(model, q_start, t0_s, door_lift_pose(theta0), seed)
+        k.reach("lifted", _ride_door(model, k.q, k.t_s, door_lift_pose, theta0, DOOR_RELEASE_RAD, n,
+                                     "lifting the door"))
+        k.hold("let go", 0.5, BAR_OPEN_M)
         # Off the bar and up over the door's top edge, then down in front of it.
-        plan += _line(model, X_rel, X_back, q, t, t + 0.8, BAR_OPEN_M, "off the handle")
-        t += 0.8
-        plan += _line(model, X_back, X_over, plan[-1].q, t, t + 0.8, BAR_OPEN_M, "over the door")
+        k.line("off the handle", model, X_rel, X_back, 0.8, BAR_OPEN_M, "off the handle")
+        k.line("over the door", model, X_back, X_over, 0.8, BAR_OPEN_M, "over the door")
     why = ""
     for flip in (False, True):
         try:
-            return plan + _push_door_shut(model, plan[-1], X_over, door_push_path(flip))
+            return k.waypoints + _push_door_shut(model, k.waypoints[-1], X_over, door_push_path(flip))
         except CannotExecute as e:
             why = str(e)
     raise CannotExecute(why)
@@ -835,18 +807,14 @@ def _push_door_shut(model, start: motions.Waypoint, X_over: RigidTransform, push
         q_low = _ik(model, push[0], panda.HOME_Q, "in front of the door")
         q_high = _ik(model, X_high, q_low, "in front of the door")
         down = _line(model, X_high, push[0], q_high, 0.0, 1.0, 0.0, "down in front of the door")
-    plan = [start, W(start.t_s + 0.3, start.q, 0.0)]  # close the fingers
-    _free_move(model, plan, q_high, 0.0, what="in front of the door")
-    t = plan[-1].t_s
-    plan += [replace(w, t_s=w.t_s + t) for w in down]
-    t += 1.0
-    plan += _line(model, push[0], push[1], plan[-1].q, t, t + 0.6, 0.0, "onto the door")
-    t += 0.6
-    for X_a, X_b in zip(push[1:], push[2:]):
-        plan += _line(model, X_a, X_b, plan[-1].q, t, t + 0.6, 0.0, "pushing the door shut")
-        t += 0.6
-    plan.append(W(t + 0.8, plan[-1].q, 0.0))  # held shut while the arm catches up with the plan
-    t += 0.8
+    k = Keyframes(start.q, start.width_m, start.t_s)
+    k.hold("fingers closed", 0.3, 0.0)
+    _free_move(model, k, "high in front of the door", q_high, 0.0, what="in front of the door")
+    k.then("in front of the door", down)
+    k.line("on the door", model, push[0], push[1], 0.6, 0.0, "onto the door")
+    for i, (X_a, X_b) in enumerate(zip(push[1:], push[2:])):
+        k.line("shut" if i == len(push) - 3 else "", model, X_a, X_b, 0.6, 0.0, "pushing the door shut")
+    k.hold("held shut", 0.8)  # while the arm catches up with the plan
     X_away = RigidTransform(push[-1].rotation(), push[-1].translation() - [0.10, 0, 0])
-    plan += _line(model, push[-1], X_away, plan[-1].q, t + 0.2, t + 1.0, 0.0, "off the door")
-    return plan[1:]
+    k.line("clear", model, push[-1], X_away, 0.8, 0.0, "off the door", start_s=0.2)
+    return k.waypoints[1:]

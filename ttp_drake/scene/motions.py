@@ -17,6 +17,7 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.solvers import Solve
+from pydrake.trajectories import PiecewisePolynomial
 
 from ttp_drake.scene import panda
 
@@ -197,24 +198,47 @@ def _solve_ik(model: ArmModel, X_WG: RigidTransform, q_seed, pos_tol_m: float, r
 @dataclass
 class Waypoint:
     """Arm joints q (7,) and hand width reached at time t_s. The segment ending here is a
-    smoothstep (rest to rest) when `smooth`, else linear (dense paths carry their own timing)."""
+    smoothstep (rest to rest) when `smooth`, else linear (dense paths carry their own timing).
+    `keyframe` names the waypoint that reaches one of its primitive's keyframes (the pre-grasp,
+    the pinch, the release: `manipulation.keyframes`)."""
 
     t_s: float
     q: np.ndarray
     width_m: float
     smooth: bool = True
+    keyframe: str = ""
 
 
-def interpolate(waypoints: list[Waypoint], t: float) -> tuple[np.ndarray, float]:
-    if t <= waypoints[0].t_s:
-        return waypoints[0].q, waypoints[0].width_m
-    for a, b in zip(waypoints, waypoints[1:]):
-        if t <= b.t_s:
-            s = (t - a.t_s) / (b.t_s - a.t_s)
-            if b.smooth:
-                s = 3 * s**2 - 2 * s**3  # smooth start and stop
-            return a.q + s * (b.q - a.q), a.width_m + s * (b.width_m - a.width_m)
-    return waypoints[-1].q, waypoints[-1].width_m
+def keyframe(waypoints: list[Waypoint], name: str) -> Waypoint | None:
+    """The plan's first waypoint that reaches the keyframe `name`, or None if it has none."""
+    return next((w for w in waypoints if w.keyframe == name), None)
+
+
+def trajectory(waypoints: list[Waypoint]) -> PiecewisePolynomial:
+    """The plan as one trajectory of [q (7); width_m] over time, held at its ends before the
+    first waypoint and after the last: a segment ending at a `smooth` waypoint is the cubic with
+    zero velocity at both ends (rest to rest, the smoothstep 3s^2 - 2s^3), the others linear
+    (dense paths whose points carry their own timing). Waypoints at the same time as the one
+    before start a new segment from there."""
+    x = [np.append(np.asarray(w.q, float), w.width_m).reshape(-1, 1) for w in waypoints]
+    traj = None
+    for (a, xa), (b, xb) in zip(zip(waypoints, x), zip(waypoints[1:], x[1:])):
+        if b.t_s <= a.t_s:
+            continue
+        samples = np.hstack([xa, xb])
+        piece = (PiecewisePolynomial.CubicHermite([a.t_s, b.t_s], samples, np.zeros_like(samples))
+                 if b.smooth else PiecewisePolynomial.FirstOrderHold([a.t_s, b.t_s], samples))
+        if traj is None:
+            traj = piece
+        else:
+            traj.ConcatenateInTime(piece)
+    return traj if traj is not None else PiecewisePolynomial(x[-1])
+
+
+def sample(traj: PiecewisePolynomial, t: float) -> tuple[np.ndarray, float]:
+    """A `trajectory`'s arm joints and hand width at time t."""
+    x = traj.value(t)[:, 0]
+    return x[:-1], float(x[-1])
 
 
 PLAN_SPEED_FRACTION = 0.6  # of each joint's velocity limit (panda.V_MAX) that a plan may reach
@@ -247,7 +271,7 @@ def plan_speed_rad_s(waypoints: list[Waypoint]) -> np.ndarray:
 
 def run_waypoints(simulator, station, waypoints: list[Waypoint], dt_s: float | None = None,
                   monitor=None) -> None:
-    """Steps the simulator from the first to the last waypoint time, feeding the interpolated
+    """Steps the simulator from the first to the last waypoint time, feeding the `trajectory`'s
     arm joints and hand width into panda.position and hand.position (of `station`, the root
     system or inside it) every `dt_s`, by default every step of its plant: the station
     differentiates panda.position once a step for the joints' velocity targets, and a command
@@ -259,11 +283,12 @@ def run_waypoints(simulator, station, waypoints: list[Waypoint], dt_s: float | N
     if dt_s is None:
         dt_s = station.GetSubsystemByName("plant").time_step()
     q_port, w_port = station.GetInputPort("panda.position"), station.GetInputPort("hand.position")
+    traj = trajectory(waypoints)
     t = waypoints[0].t_s
     t_end = waypoints[-1].t_s
     while t < t_end - 1e-9:
         t = min(t + dt_s, t_end)
-        q, w = interpolate(waypoints, t)
+        q, w = sample(traj, t)
         q_port.FixValue(sctx, q)
         w_port.FixValue(sctx, [w])
         simulator.AdvanceTo(ctx.get_time() + dt_s)

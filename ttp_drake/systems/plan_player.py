@@ -7,16 +7,22 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
+from pydrake.trajectories import PiecewisePolynomial
 
 from ttp_drake.scene import motions
 
 
 @dataclass
 class Plan:
-    """The waypoints of one primitive, and what it is for (reported)."""
+    """The waypoints of one primitive, what it is for (reported), and the trajectory through
+    them that is played (`motions.trajectory`, made once per plan)."""
 
     waypoints: list[motions.Waypoint] = field(default_factory=list)
     label: str = "hold"
+    trajectory: PiecewisePolynomial = field(init=False, repr=False)
+
+    def __post_init__(self):
+        self.trajectory = motions.trajectory(self.waypoints)
 
 
 def hold(q: np.ndarray, width_m: float, t_s: float, label: str = "hold") -> Plan:
@@ -25,8 +31,9 @@ def hold(q: np.ndarray, width_m: float, t_s: float, label: str = "hold") -> Plan
 
 class PlanPlayer(LeafSystem):
     """Plays the plan held in its state: outputs the arm's joint targets and the hand's width
-    along it at the context's time (rest-to-rest smoothsteps or dense straight-line paths, see
-    `ttp_drake.scene.motions.interpolate`); before and after the plan, its end points. Any
+    along it at the context's time (a Drake `PiecewisePolynomial` through its waypoints:
+    rest-to-rest cubics or dense straight-line paths, see `ttp_drake.scene.motions.trajectory`);
+    before and after the plan, its end points. Any
     plan: a pick and place, a door or rack stroke, a hold. The episode's driver puts a new plan
     into the state for every decision (`set_plan`), made by `ttp_drake.manipulation.primitives`
     from the decision, the grasp chosen on the perceived dish and the dishwasher's joints.
@@ -58,7 +65,7 @@ class PlanPlayer(LeafSystem):
         context.get_mutable_abstract_state(self._plan).set_value(plan)
 
     def _calc_sample(self, context, value: AbstractValue) -> None:
-        value.set_value(motions.interpolate(self.plan(context).waypoints, context.get_time()))
+        value.set_value(motions.sample(self.plan(context).trajectory, context.get_time()))
 
     def _calc_q(self, context, output: BasicVector) -> None:
         output.SetFromVector(self._sample.Eval(context)[0])
