@@ -4,9 +4,11 @@ Streams a pick-and-place of a cup, the door's opening and the top rack's pull-ou
 (`ttp_drake.hardware.tracking.closed_loop_plans`, planned from the home posture as in an
 episode) through `PlanPlayer` into the hardware station, franky-sim on 127.0.0.1 in
 a process of its own, at the full dynamics factor (the plans move joints at up to 1.5 rad/s),
-and reports per plan the largest joint error of the measured position against the plan at the
-same instant and against the plan the driver's preview (30 ms) before, which joint and when,
-and how fast franky-sim's clock ran (the driver keeps the diagram at the robot's time).
+played 30 ms early as the closed loop plays it (`PlanPlayer(lead_s=...)`: the driver holds the
+arm to the target of its 30 ms preview before), and reports per plan the largest joint error of
+the measured position against the plan at the same instant, which joint and when, the same
+against the plan as if played on time (the lag the lead takes away), and how fast franky-sim's
+clock ran (the driver keeps the diagram at the robot's time).
 franky-sim is an FR3 (joint 6 from 0.5445 rad): a plan outside the FR3's joint ranges is
 reported, not run. Usage, from the repository root:
 
@@ -63,9 +65,10 @@ def main() -> None:
             print(f"{r['plan']:<22} not run: {r['skipped']}")
             continue
         print(f"{r['plan']:<22} {r['duration_s']:5.1f} s, up to {r['max_plan_speed_rad_s']:.2f} rad/s: "
-              f"max error {r['max_error_preview_rad']:.4f} rad against the plan 30 ms before "
-              f"(joint {r['worst_joint']} at {r['worst_at_s']:.2f} s), {r['max_error_now_rad']:.4f} rad "
-              f"at the same instant; franky-sim's clock {r['robot_clock_rate']:.2f}x")
+              f"max error {r['max_error_rad']:.4f} rad against the plan at the same instant "
+              f"(joint {r['worst_joint']} at {r['worst_at_s']:.2f} s; played {1000 * r['lead_s']:.0f} ms "
+              f"early, {r['max_error_unled_rad']:.4f} rad against it on time); "
+              f"franky-sim's clock {r['robot_clock_rate']:.2f}x")
     if args.json:
         from ttp_drake.io import write_json_atomic
 

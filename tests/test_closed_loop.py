@@ -179,11 +179,12 @@ def test_a_placement_is_checked_on_the_dish_seen_new_in_the_rack_or_else_on_the_
 
 def test_dishes_the_cameras_cannot_tell_apart_on_the_counter_keep_the_episode_from_complete():
     from ttp_drake.perception.objects import DetectionResult
-    from ttp_drake.perception.segmentation import Rejected
+    from ttp_drake.perception.segmentation import TOO_FEW_POINTS, TOO_LARGE, Rejected
     from ttp_drake.step_checks import lumps_on_counter
-    result = DetectionResult(rejected=[Rejected("counter", 2642, 0.351, "too large (0.351 m > 0.34 m)"),
-                                       Rejected("counter", 6, 0.021, "too few points (6 < 60)"),
-                                       Rejected("bottom", 900, 0.36, "too large (0.360 m > 0.34 m)")])
+    result = DetectionResult(rejected=[
+        Rejected("counter", 2642, 0.351, TOO_LARGE, "too large (0.351 m > 0.34 m)"),
+        Rejected("counter", 6, 0.021, TOO_FEW_POINTS, "too few points (6 < 60)"),
+        Rejected("bottom", 900, 0.36, TOO_LARGE, "too large (0.360 m > 0.34 m)")])
     assert [r.points for r in lumps_on_counter(result)] == [2642]
     assert lumps_on_counter(DetectionResult()) == []
 

@@ -132,9 +132,10 @@ def test_hardware_station_moves_the_arm_and_hand_and_exports_the_sim_ports(frank
 def test_the_arm_follows_the_closed_loops_pick_plan_within_0_01_rad(franka_sim):
     """The closed loop's pick-and-place of a cup (approach, descent, pinch, lift, carry, place;
     up to 1.5 rad/s, with the velocity steps of its dense straight-line paths) streamed through
-    the hardware station at the full dynamics factor: every joint within 0.01 rad of the plan
-    as the driver plays it (its preview, 30 ms, late), and so within 1.5 rad/s x 30 ms more of
-    the plan at the same instant. Before the velocity streaming: 0.05-0.24 rad."""
+    the hardware station at the full dynamics factor, played as early as the driver's stream
+    lags (`command_lead_s`, as the closed loop plays it): every joint within 0.01 rad of the
+    plan at the same instant. Before the velocity streaming: 0.05-0.24 rad; played on time,
+    0.045 rad (30 ms at 1.5 rad/s)."""
     from ttp_drake.hardware.franka import STREAM_PREVIEW_S, move_to
     from ttp_drake.hardware.station import make_envelope
     from ttp_drake.hardware.tracking import pick_plan, track
@@ -148,8 +149,10 @@ def test_the_arm_follows_the_closed_loops_pick_plan_within_0_01_rad(franka_sim):
     r = track(s, arm, gripper, "pick and place a cup", plan)
     print(r)
     assert r.max_plan_speed_rad_s > 1.0  # a plan at the closed loop's speed
-    assert r.max_error_preview_rad <= 0.01, r
-    assert r.max_error_now_rad <= r.max_plan_speed_rad_s * STREAM_PREVIEW_S + 0.01, r
+    assert r.lead_s == STREAM_PREVIEW_S
+    assert r.max_error_rad <= 0.01, r
+    # without the lead the same run lags the plan by the stream's preview
+    assert r.max_error_unled_rad > 0.02, r
 
 
 @pytest.mark.slow

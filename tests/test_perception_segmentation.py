@@ -65,13 +65,14 @@ def test_merge_fragments_joins_a_floor_to_its_wall_and_a_handle_to_its_cup():
 
 
 def test_small_and_large_clusters_are_rejected_with_a_reason():
-    xyz = np.vstack([plane_points((0.0, 0.02), (0.5, 0.52), 0.48, 0.005),  # 16 points
-                     plane_points((-0.4, 0.6), (0.4, 0.5), 0.50, 0.004)])  # a 1 m red sheet
+    few = plane_points((0.0, 0.02), (0.5, 0.52), 0.48, 0.005)
+    xyz = np.vstack([few, plane_points((-0.4, 0.6), (0.4, 0.5), 0.50, 0.004)])  # and a 1 m red sheet
     rgb = np.tile(palette()["cup"], (len(xyz), 1))
     area = np.zeros(len(xyz), np.int8)
     out = seg.segment(xyz, rgb, area, work_areas(), WORK_AREA_NAMES, colour_labels)
-    reasons = sorted(r.reason.split(" (")[0] for r in out.rejected)
-    assert out.clusters == [] and reasons == ["too few points", "too large"]
+    kinds = sorted(r.kind for r in out.rejected)
+    assert out.clusters == [] and kinds == [seg.TOO_FEW_POINTS, seg.TOO_LARGE]
+    assert sorted(r.reason for r in out.rejected)[0].startswith(f"too few points ({len(few)} < ")
 
 
 def test_segment_finds_every_dish_of_a_scene():

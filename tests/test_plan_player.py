@@ -40,3 +40,34 @@ def test_a_plan_is_a_drake_trajectory_at_rest_at_its_keyframes_and_linear_along_
     # the hand opens at once where two waypoints share a time, then holds
     assert motions.sample(traj, 4.5)[1] == pytest.approx(0.08)
     assert motions.sample(traj, 9.0)[0] == pytest.approx(q2)  # held after the end
+
+
+def test_a_plan_played_early_leads_by_its_lead_and_only_a_franky_station_asks_for_one():
+    from pydrake.systems.framework import DiagramBuilder
+
+    from ttp_drake.hardware.franka import STREAM_PREVIEW_S
+    from ttp_drake.hardware.station import MakeHardwareStation
+    from ttp_drake.resources import HARDWARE_SCENARIO
+    from ttp_drake.scenario import load_scenario
+    from ttp_drake.systems.plan_player import command_lead_s
+
+    q0, q1 = np.zeros(7), np.full(7, 0.4)
+    plan = Plan([motions.Waypoint(1.0, q0, 0.08), motions.Waypoint(3.0, q1, 0.0)], "move")
+    on_time, early = PlanPlayer(q0, 0.08), PlanPlayer(q0, 0.08, lead_s=0.25)
+    c_on, c_early = on_time.CreateDefaultContext(), early.CreateDefaultContext()
+    on_time.set_plan(c_on, plan)
+    early.set_plan(c_early, plan)
+    c_on.SetTime(1.75)
+    c_early.SetTime(1.5)
+    assert early.GetOutputPort("panda.position").Eval(c_early) == pytest.approx(
+        on_time.GetOutputPort("panda.position").Eval(c_on))
+    assert early.GetOutputPort("panda.position").Eval(c_early)[0] > 0.0
+    with pytest.raises(ValueError, match="lead_s"):
+        PlanPlayer(q0, 0.08, lead_s=-0.01)
+
+    # the hardware station, drawn offline (it connects to nothing)
+    franky = MakeHardwareStation(load_scenario(HARDWARE_SCENARIO), offline=True)
+    assert command_lead_s(franky) == STREAM_PREVIEW_S > 0.0
+    builder = DiagramBuilder()
+    builder.AddSystem(PlanPlayer(q0, 0.08))  # any diagram without a franky arm driver
+    assert command_lead_s(builder.Build()) == 0.0

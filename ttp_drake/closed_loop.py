@@ -58,7 +58,7 @@ from ttp_drake.step_checks import (
 )
 from ttp_drake.systems.grasp_selector import GraspSelectorSystem
 from ttp_drake.systems.perception import PerceptionSystems
-from ttp_drake.systems.plan_player import Plan, PlanPlayer
+from ttp_drake.systems.plan_player import Plan, PlanPlayer, command_lead_s
 from ttp_drake.systems.ttp_planner import TtpPlanner
 from ttp_drake.task import layout
 from ttp_drake.task.policy import Policy, Prompt
@@ -99,7 +99,8 @@ def MakeClosedLoopDiagram(scenario: Scenario, policy: Policy, prompt: Prompt, me
     for name in ("dishwasher.state", "panda.position_measured"):
         builder.Connect(station.GetOutputPort(name), grasps.GetInputPort(name))
     builder.ExportOutput(grasps.GetOutputPort("grasps"), "grasps")
-    controller = builder.AddSystem(PlanPlayer(scenario.panda.q0, scenario.panda.hand_width0_m))
+    controller = builder.AddSystem(PlanPlayer(scenario.panda.q0, scenario.panda.hand_width0_m,
+                                              command_lead_s(station)))
     for name in ("panda.position", "hand.position"):
         builder.Connect(controller.GetOutputPort(name), station.GetInputPort(name))
     for name in ("dishwasher.state", "panda.position_measured", "hand.state"):  # both kinds of station

@@ -16,7 +16,7 @@ from ttp_drake.manipulation import primitives as P
 from ttp_drake.perception.free_space import EMPTY_FRACTION
 from ttp_drake.perception.objects import DetectionResult
 from ttp_drake.perception.observation import Perceived
-from ttp_drake.perception.segmentation import Rejected
+from ttp_drake.perception.segmentation import TOO_LARGE, Rejected
 from ttp_drake.task import layout
 from ttp_drake.task.state import Action
 
@@ -51,7 +51,7 @@ def seen_near(perceived: Perceived, category_name: str, p_W, radius_m: float, on
 def lumps_on_counter(result: DetectionResult) -> list[Rejected]:
     """Clusters on the counter that the detector rejected as too large for one dish: dishes it
     could not tell apart (one leaning on another), which the planner does not see."""
-    return [r for r in result.rejected if r.area == "counter" and r.reason.startswith("too large")]
+    return [r for r in result.rejected if r.area == "counter" and r.kind == TOO_LARGE]
 
 
 def rack_candidates(perceived: Perceived, rack_name: str, category_name: str) -> list[int]:

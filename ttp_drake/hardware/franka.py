@@ -8,8 +8,10 @@ the measured position makes the arm follow the plan whatever the joint controlle
 the feed-forward makes it follow without falling behind. The position it is held to is the
 target of `STREAM_PREVIEW_S` ago, so the velocity leads it: a plan's velocity steps (the
 closed loop's dense straight-line paths are piecewise linear in joint space) are ramped into
-from before, not only after, they come (benchmarks/hardware_tracking.py measures the closed
-loop's own plans). A velocity motion ends by itself (decelerating within the dynamics limits)
+from before, not only after, they come. The closed loop plays its plans that much early
+(`command_lead_s`, `PlanPlayer(lead_s=...)`), so the arm is where a plan says at the plan's own
+time (benchmarks/hardware_tracking.py measures the closed loop's own plans). A velocity
+motion ends by itself (decelerating within the dynamics limits)
 `STREAM_HOLD_S` after the last one was sent, so a stream that stops arriving stops the arm.
 Before a target joins the stream, the safety envelope (`hardware.envelope`) checks it; a
 target outside is never sent.
@@ -203,6 +205,10 @@ class FrankaArmDriver(LeafSystem):
         - panda.velocity_estimated
         - panda.state_estimated
     """
+
+    # The stream holds the arm to the target it was sent STREAM_PREVIEW_S ago: a plan played
+    # that much early (`PlanPlayer(lead_s=...)`) is followed at its own time.
+    command_lead_s = STREAM_PREVIEW_S
 
     def __init__(self, robot, envelope: SafetyEnvelope, period_s: float = 0.01,
                  factors: MotionFactors | None = None, q0=None):

@@ -3,11 +3,13 @@
 the plan at every period of the diagram.
 
 The plans are the closed loop's primitives (`ttp_drake.manipulation.primitives`) planned from
-the home posture as in an episode. Two errors are reported per plan, the largest over all
-joints and the whole plan: against the plan at the same instant of the diagram (`now`), and
-against the plan `franka.STREAM_PREVIEW_S` before (`preview`: the target the driver holds the
-arm to, its velocity leading it by that much; see `ttp_drake.hardware.franka`). Used by
-benchmarks/hardware_tracking.py and tests/test_hardware.py against franky-sim on 127.0.0.1.
+the home posture as in an episode, played as the closed loop plays them: `command_lead_s`
+early (the driver holds the arm to the target of `franka.STREAM_PREVIEW_S` before, its
+velocity leading it; see `ttp_drake.hardware.franka`). The error reported per plan is the
+largest over all joints and the whole plan of the measured joints against the plan at the
+same instant; beside it, the same against the plan played without the lead (what the arm
+would lag by without it). Used by benchmarks/hardware_tracking.py and tests/test_hardware.py
+against franky-sim on 127.0.0.1.
 """
 
 from __future__ import annotations
@@ -25,10 +27,11 @@ from ttp_drake.scene import motions
 class Tracking:
     plan: str
     duration_s: float
-    max_error_now_rad: float  # measured against the plan at the same instant
-    max_error_preview_rad: float  # measured against the plan STREAM_PREVIEW_S before
-    worst_joint: int  # 1-based, of the preview error
-    worst_at_s: float  # time into the plan of the preview error's maximum
+    max_error_rad: float  # measured against the plan at the same instant
+    worst_joint: int  # 1-based
+    worst_at_s: float  # time into the plan of the maximum
+    lead_s: float  # how early the plan was played (PlanPlayer.lead_s)
+    max_error_unled_rad: float  # measured against the plan `lead_s` later (as if played on time)
     max_plan_speed_rad_s: float
     robot_clock_rate: float  # the robot's clock against the wall clock during the plan
 
@@ -74,13 +77,13 @@ def track(scenario, robot, gripper, name: str, waypoints: list[motions.Waypoint]
     from pydrake.systems.analysis import Simulator
     from pydrake.systems.framework import DiagramBuilder
 
-    from ttp_drake.hardware.franka import STREAM_PREVIEW_S
     from ttp_drake.hardware.station import MakeHardwareStation, arm_driver
-    from ttp_drake.systems.plan_player import Plan, PlanPlayer
+    from ttp_drake.systems.plan_player import Plan, PlanPlayer, command_lead_s
 
     builder = DiagramBuilder()
     station = builder.AddSystem(MakeHardwareStation(scenario, robot, gripper, []))
-    ctrl = builder.AddSystem(PlanPlayer(waypoints[0].q, waypoints[0].width_m))
+    lead_s = command_lead_s(station)
+    ctrl = builder.AddSystem(PlanPlayer(waypoints[0].q, waypoints[0].width_m, lead_s))
     for port in ("panda.position", "hand.position"):
         builder.Connect(ctrl.GetOutputPort(port), station.GetInputPort(port))
     diagram = builder.Build()
@@ -93,7 +96,7 @@ def track(scenario, robot, gripper, name: str, waypoints: list[motions.Waypoint]
         shifted = [dataclasses.replace(w, t_s=w.t_s - waypoints[0].t_s + t0) for w in waypoints]
         plan = Plan(shifted, name)
         ctrl.set_plan(ctrl.GetMyMutableContextFromRoot(ctx), plan)
-        now, preview = [], []
+        now, unled = [], []
         rt0, w0 = robot.state.time.to_sec(), time.monotonic()
         while ctx.get_time() < shifted[-1].t_s + settle_s:
             sim.AdvanceTo(ctx.get_time() + scenario.driver.arm_period_s)
@@ -103,11 +106,12 @@ def track(scenario, robot, gripper, name: str, waypoints: list[motions.Waypoint]
             t = driver.diagram_time(st.time.to_sec())
             q = np.asarray(st.q)
             now.append(np.abs(q - motions.sample(plan.trajectory, t)[0]))
-            preview.append(np.abs(q - motions.sample(plan.trajectory, t - STREAM_PREVIEW_S)[0]))
+            unled.append(np.abs(q - motions.sample(plan.trajectory, t - lead_s)[0]))
         rate = (robot.state.time.to_sec() - rt0) / (time.monotonic() - w0)
     finally:
         driver.stop("the plan is done")
-    now, preview = np.array(now), np.array(preview)
-    k, j = np.unravel_index(int(np.argmax(preview)), preview.shape)
-    return Tracking(name, float(shifted[-1].t_s - t0), float(now.max()), float(preview.max()), int(j) + 1,
-                    float(k * scenario.driver.arm_period_s), plan_speed(waypoints), rate)
+    now, unled = np.array(now), np.array(unled)
+    k, j = np.unravel_index(int(np.argmax(now)), now.shape)
+    return Tracking(name, float(shifted[-1].t_s - t0), float(now.max()), int(j) + 1,
+                    float(k * scenario.driver.arm_period_s), lead_s, float(unled.max()),
+                    plan_speed(waypoints), rate)

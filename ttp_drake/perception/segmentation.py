@@ -59,7 +59,12 @@ class Rejected:
     area: str
     points: int
     extent_m: float
-    reason: str
+    kind: str  # TOO_LARGE or TOO_FEW_POINTS
+    reason: str  # the kind with its figures, for a person
+
+
+TOO_LARGE = "too large"
+TOO_FEW_POINTS = "too few points"
 
 
 @dataclass
@@ -333,7 +338,7 @@ def segment(xyz: np.ndarray, rgb: np.ndarray, area_index: np.ndarray,
                 members = pts[db == k]
                 length = float(min_area_rect(xyz[members, :2])[1][0])
                 if length > cfg.max_group_m:
-                    out.rejected.append(Rejected(name, len(members), length,
+                    out.rejected.append(Rejected(name, len(members), length, TOO_LARGE,
                                                  f"too large ({length:.3f} m > {cfg.max_group_m} m)"))
                     continue
                 if lab == UNKNOWN or _not_taller_than(int(lab), in_rack, xyz[members, 2], z0):
@@ -347,10 +352,10 @@ def segment(xyz: np.ndarray, rgb: np.ndarray, area_index: np.ndarray,
                 idx = np.concatenate([pieces[i] for i in group])
                 ext = float(min_area_rect(xyz[idx, :2])[1][0])
                 if len(idx) < cfg.min_points:
-                    out.rejected.append(Rejected(name, len(idx), ext,
+                    out.rejected.append(Rejected(name, len(idx), ext, TOO_FEW_POINTS,
                                                  f"too few points ({len(idx)} < {cfg.min_points})"))
                 elif ext > cfg.max_extent_m:
-                    out.rejected.append(Rejected(name, len(idx), ext,
+                    out.rejected.append(Rejected(name, len(idx), ext, TOO_LARGE,
                                                  f"too large ({ext:.3f} m > {cfg.max_extent_m} m)"))
                 else:
                     out.clusters.append(Cluster(idx, int(lab), name, z0))

@@ -25,6 +25,14 @@ class Plan:
         self.trajectory = motions.trajectory(self.waypoints)
 
 
+def command_lead_s(station) -> float:
+    """How early a plan is played into `station`: its arm driver's `command_lead_s` (the
+    franky driver's stream), 0 for the simulated station and the LCM driver."""
+    if station.HasSubsystemNamed("franka_arm_driver"):
+        return float(station.GetSubsystemByName("franka_arm_driver").command_lead_s)
+    return 0.0
+
+
 def hold(q: np.ndarray, width_m: float, t_s: float, label: str = "hold") -> Plan:
     return Plan([motions.Waypoint(t_s, np.asarray(q, float), width_m)], label)
 
@@ -39,6 +47,10 @@ class PlanPlayer(LeafSystem):
     from the decision, the grasp chosen on the perceived dish and the dishwasher's joints.
     Both outputs read one sample of the plan, cached per time and plan.
 
+    `lead_s` plays the plan that much early: a station whose driver holds the arm to the
+    target it was sent that long ago (the franky stream, `FrankaArmDriver.command_lead_s`)
+    then has the arm where the plan says at the plan's own time (`command_lead_s(station)`).
+
     .. pydrake_system::
 
         name: PlanPlayer
@@ -47,9 +59,12 @@ class PlanPlayer(LeafSystem):
         - hand.position
     """
 
-    def __init__(self, q0, width0_m: float):
+    def __init__(self, q0, width0_m: float, lead_s: float = 0.0):
         LeafSystem.__init__(self)
         self.set_name("PlanPlayer")
+        if not 0.0 <= lead_s < 1.0:
+            raise ValueError(f"PlanPlayer lead_s must be in [0, 1) s, not {lead_s}")
+        self.lead_s = float(lead_s)
         self._plan = self.DeclareAbstractState(AbstractValue.Make(hold(q0, width0_m, 0.0)))
         self._sample = self.DeclareCacheEntry(
             "plan sample (q, width_m)",
@@ -65,7 +80,7 @@ class PlanPlayer(LeafSystem):
         context.get_mutable_abstract_state(self._plan).set_value(plan)
 
     def _calc_sample(self, context, value: AbstractValue) -> None:
-        value.set_value(motions.sample(self.plan(context).trajectory, context.get_time()))
+        value.set_value(motions.sample(self.plan(context).trajectory, context.get_time() + self.lead_s))
 
     def _calc_q(self, context, output: BasicVector) -> None:
         output.SetFromVector(self._sample.Eval(context)[0])
