@@ -85,6 +85,27 @@ def test_learned_policy_returns_probabilities(ckpt, cases):
         assert d.pick.pickable[d.pick_probs > 0].all()
 
 
+def test_learned_policy_never_toggles_straight_back_to_the_scene_before(ckpt, cases):
+    from ttp_drake.task.policy import History, returning_toggles
+
+    s0 = cases[0].situation.copy()
+    s0.apply(Action("toggle", "door"))
+    s1 = s0.copy()
+    s1.apply(Action("toggle", "bottom"))
+    assert returning_toggles(History(s1, 2, before_last=s0)) == {"bottom"}
+    assert returning_toggles(History(s1, 2)) == set()
+    appeared = s0.copy()  # a dish came into view after the rack was pulled out: not a return
+    appeared.dishes[0].visible = False
+    assert returning_toggles(History(s1, 2, before_last=appeared)) == set()
+    pol = E.LearnedPolicy.load(ckpt)
+    (free,) = pol.act([cases[0].prompt], [History(s1, 2)])
+    (kept,) = pol.act([cases[0].prompt], [History(s1, 2, before_last=s0)])
+    b = kept.pick.refs.index("bottom")
+    assert free.pick_probs[b] > 0 and kept.pick_probs[b] == 0.0
+    assert kept.pick_probs.sum() == pytest.approx(1.0, abs=1e-5)
+    assert kept.action != Action("toggle", "bottom")
+
+
 def test_evaluate_command_writes_the_report(ckpt, tmp_path):
     out = tmp_path / "r.json"
     rc = cli.main(["evaluate", "--checkpoint", str(ckpt), "--setting", "more_objects", "--num-preferences",

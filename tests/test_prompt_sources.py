@@ -60,6 +60,28 @@ def test_original_prompts_drive_the_planner(original_sessions, tmp_path):
         assert sum(d.location in ("top", "bottom") for d in r.trace.final_state.dishes) >= 3
 
 
+def test_the_planner_does_not_loop_on_a_session_that_toggles_racks_around_sink_drops(original_sessions,
+                                                                                 tmp_path):
+    """partial_visibility/sess_1 pushes a rack in and pulls it out again around sink drops and
+    dishes that came into view; prompted with it, the shipped TTP used to toggle the bottom
+    rack back and forth (up to 17 times in an episode, 35 actions where 20 do). Nothing comes
+    into view in a full-visibility scene, so a part toggled twice in a row is a return to the
+    scene before, which `task.policy.returning_toggles` rules out."""
+    from ttp_drake.learning.evaluate import LearnedPolicy, situation_of
+    from ttp_drake.resources import TTP_CHECKPOINT
+
+    (f,) = [f for f in import_dir(original_sessions, tmp_path) if f.parent.name == "partial_visibility"
+            and f.name == "sess_1.json"]
+    scenes = [situation_of("unseen_preferences", np.random.default_rng(i)) for i in range(6)]
+    res = rollout_batch(LearnedPolicy.load(TTP_CHECKPOINT), [demo.load_prompt(f)] * len(scenes), scenes,
+                        "full", [0] * len(scenes))
+    for r in res:
+        sym = r.trace.symbols
+        assert r.trace.failure is None and len(sym) <= 30, sym
+        assert not [i for i in range(1, len(sym))
+                    if sym[i] == sym[i - 1] and sym[i] in ("door", "top_rack", "bottom_rack")], sym
+
+
 @pytest.mark.parametrize("setting", ["full", "dynamic"])
 def test_generated_sessions_and_their_snapshots_are_the_same_prompt(setting, tmp_path):
     generate(tmp_path, list(preferences.training(2)), 2, setting, seed=3, workers=1, progress=False)

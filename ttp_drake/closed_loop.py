@@ -313,6 +313,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
     wall0 = time.monotonic()
     d.GetInputPort("masked_dishes").FixValue(ctx, masks)
     d.GetInputPort("placed_dishes").FixValue(ctx, placed)
+    d.GetInputPort("state_before_last").FixValue(ctx, None)
     simulator.AdvanceTo(ctx.get_time() + settle_s)
 
     def measured_q() -> np.ndarray:
@@ -369,6 +370,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
                 report.failure = f"step {t}: {a}: cannot execute: {e}"
                 break
             masks.append(DishMask(od.category, tuple(float(v) for v in od.pose_W[:2]), str(e)))
+            d.GetInputPort("state_before_last").FixValue(ctx, None)
             continue
         moved = _dish_at(parts, ctx, perceived, a)
         was_open = (perceived.observation.door_open if a.target == "door"
@@ -437,6 +439,7 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
         if why:
             step.ok, step.reason = False, why
             attempts[key] = attempts.get(key, 0) + 1
+        d.GetInputPort("state_before_last").FixValue(ctx, None if why else state_from_observation(perceived))
         if moved is not None:  # the truth, for the report only
             p = dish_poses(parts.station, ctx)[moved].translation()
             step.dish, step.ended_in = moved, where_is(p)

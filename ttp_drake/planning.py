@@ -42,6 +42,7 @@ def add_planner(builder: DiagramBuilder, station, scenario: Scenario, policy: Po
     builder.ConnectInput(timestep, perception.tokenizer.GetInputPort("timestep"))
     builder.ExportInput(planner.GetInputPort("masked_dishes"), "masked_dishes")
     builder.ExportInput(planner.GetInputPort("placed_dishes"), "placed_dishes")
+    builder.ExportInput(planner.GetInputPort("state_before_last"), "state_before_last")
     builder.ExportOutput(planner.GetOutputPort("decision"), "decision")
     builder.ExportOutput(perception.tokenizer.GetOutputPort("observation"), "observation")
     return perception, planner

@@ -53,6 +53,8 @@ from ttp_drake.task.policy import (
     RandomFeasiblePolicy,
     place_choices,
     prompt_from_session,
+    returning_toggles,
+    without_refs,
 )
 from ttp_drake.task.preferences import Preference
 from ttp_drake.task.rollout import rollout_batch
@@ -74,7 +76,8 @@ def env_of(setting: str) -> str:
 class LearnedPolicy:
     """A trained TTP (or GNN) model as a policy: greedy pointer choices (`_choose`; the
     REINFORCE trainer's subclass samples instead), batched, under `torch.inference_mode`; the
-    prompt is encoded once and cached."""
+    prompt is encoded once and cached. No toggle that would return to the scene before the last
+    action is chosen (`task.policy.returning_toggles`)."""
 
     def __init__(self, model: torch.nn.Module, cfg: ModelConfig, name: str = "ttp",
                  vocabulary: Sequence[str] = ()):
@@ -134,7 +137,8 @@ class LearnedPolicy:
 
     def act(self, prompts: Sequence[Prompt], histories: Sequence[History]) -> list[Decision]:
         picks = [pick_tokens(observe(h.state), h.timestep) for h in histories]
-        pprobs = self.pick_probs(prompts, picks)
+        pprobs = [without_refs(pr, t, returning_toggles(h))
+                  for pr, t, h in zip(self.pick_probs(prompts, picks), picks, histories)]
         out: list[Decision | None] = [None] * len(histories)
         place_jobs = []
         for i, (h, t, pr) in enumerate(zip(histories, picks, pprobs)):

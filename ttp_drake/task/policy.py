@@ -8,7 +8,9 @@ or the door / top rack / bottom rack, which toggles it), then, if a dish was pic
 over the place tokens (free candidates in pulled-out racks, then the sink). A policy
 returns a `Decision` holding the task-domain action, the chosen token indices and the
 probabilities it gave every token. It never repairs its own choice: choosing a toggle the
-rules forbid is returned as is, and the rollout reports the episode as failed.
+rules forbid is returned as is, and the rollout reports the episode as failed. A learned
+policy does keep to one rule of its own: it never toggles a part straight back to the scene it
+saw before its last action (`returning_toggles`).
 
 Batched: `act` takes a list of prompts and a list of histories of the same length (one
 episode each) and returns one decision per episode.
@@ -24,7 +26,7 @@ import numpy as np
 
 from ttp_drake.errors import UserError
 from ttp_drake.task.preferences import Preference
-from ttp_drake.task.state import Action, InfeasibleAction, State
+from ttp_drake.task.state import TOGGLE_TARGETS, Action, InfeasibleAction, State
 from ttp_drake.task.tokens import (
     Tokens,
     action_pick_ref,
@@ -60,12 +62,54 @@ class Prompt:
 
 @dataclass
 class History:
-    """One episode so far: the current task-domain state, the timestep (decisions taken) and
-    the actions taken. Learned policies read the state only through `tokens.observe`."""
+    """One episode so far: the current task-domain state, the timestep (decisions taken), the
+    actions taken and, where it is kept, the state before the last action. Learned policies
+    read the state only through `tokens.observe`."""
 
     state: State
     timestep: int = 0
     actions: list[Action] = field(default_factory=list)
+    before_last: State | None = None
+
+
+def arrangement(state: State) -> tuple:
+    """What actions change, without the poses: the door, the racks, and where each visible
+    dish is, by category (dishes of one category are interchangeable)."""
+    dishes = sorted((d.category, d.location, -1 if d.candidate is None else d.candidate)
+                    for d in state.dishes if d.visible)
+    return state.door_open, tuple(sorted(state.rack_out.items())), tuple(dishes)
+
+
+def returning_toggles(h: History) -> set[str]:
+    """The parts whose toggle would put the scene back as it was before the last action (a
+    rack pushed in and pulled straight out again, nothing placed or come into view between).
+    A policy that decides on the state alone would then face the decision it took there
+    again and take it again: a loop (the shipped TTP made up to 17 toggles in one episode that undid
+    the one before, prompted by one of the authors' partial-visibility sessions; docs/prompts.md)."""
+    if h.before_last is None:
+        return set()
+    back = arrangement(h.before_last)
+    out = set()
+    for part in TOGGLE_TARGETS:
+        s = h.state.copy()
+        try:
+            s.apply(Action("toggle", part))
+        except InfeasibleAction:
+            continue
+        if arrangement(s) == back:
+            out.add(part)
+    return out
+
+
+def without_refs(probs: np.ndarray, tokens: Tokens, refs: set) -> np.ndarray:
+    """`probs` over `tokens` with the tokens of `refs` at zero, the rest renormalised; as it
+    was if nothing else is left to choose."""
+    drop = np.array([r in refs for r in tokens.refs[: len(probs)]], bool)
+    rest = float(probs[~drop].sum())
+    if not drop.any() or rest <= 0.0:
+        return probs
+    out = np.where(drop, 0.0, probs)
+    return out / rest
 
 
 @dataclass

@@ -30,6 +30,7 @@ def rollout_batch(policy, prompts: Sequence[Prompt], initials: Sequence[State], 
     """Roll a policy out closed loop in many episodes at once; one `act` call per step."""
     eps = [Episode.start(s, setting, np.random.default_rng(seed)) for s, seed in zip(initials, appear_seeds)]
     res = [EpisodeResult(M.Trace()) for _ in eps]
+    before: list[State | None] = [None] * len(eps)  # each episode's state before its last action
     active = list(range(len(eps)))
     while active:
         still = []
@@ -44,10 +45,12 @@ def rollout_batch(policy, prompts: Sequence[Prompt], initials: Sequence[State], 
         if not active:
             break
         decisions = policy.act([prompts[i] for i in active],
-                               [History(eps[i].state, eps[i].steps, res[i].actions) for i in active])
+                               [History(eps[i].state, eps[i].steps, res[i].actions, before[i])
+                                for i in active])
         for i, d in zip(active, decisions):
             ep, r = eps[i], res[i]
             symbol = M.action_symbol(ep.state, d.action)
+            before[i] = ep.state.copy()
             try:
                 ep.step(d.action)
             except InfeasibleAction as e:
