@@ -77,7 +77,9 @@ class LearnedPolicy:
     """A trained TTP (or GNN) model as a policy: greedy pointer choices (`_choose`; the
     REINFORCE trainer's subclass samples instead), batched, under `torch.inference_mode`; the
     prompt is encoded once and cached. No toggle that would return to the scene before the last
-    action is chosen (`task.policy.returning_toggles`)."""
+    action is chosen (`task.policy.returning_toggles`) where `no_toggle_back` is set."""
+
+    no_toggle_back = True
 
     def __init__(self, model: torch.nn.Module, cfg: ModelConfig, name: str = "ttp",
                  vocabulary: Sequence[str] = ()):
@@ -137,8 +139,9 @@ class LearnedPolicy:
 
     def act(self, prompts: Sequence[Prompt], histories: Sequence[History]) -> list[Decision]:
         picks = [pick_tokens(observe(h.state), h.timestep) for h in histories]
-        pprobs = [without_refs(pr, t, returning_toggles(h))
-                  for pr, t, h in zip(self.pick_probs(prompts, picks), picks, histories)]
+        pprobs = self.pick_probs(prompts, picks)
+        if self.no_toggle_back:
+            pprobs = [without_refs(pr, t, returning_toggles(h)) for pr, t, h in zip(pprobs, picks, histories)]
         out: list[Decision | None] = [None] * len(histories)
         place_jobs = []
         for i, (h, t, pr) in enumerate(zip(histories, picks, pprobs)):

@@ -138,7 +138,11 @@ def group_advantages(returns: Sequence[np.ndarray], group_size: int) -> list[np.
 
 # ---------------------------------------------------------------------------------- episodes
 class SamplingPolicy(LearnedPolicy):
-    """The GNN policy with its pick and place tokens drawn from its probabilities."""
+    """The GNN policy with its pick and place tokens drawn from its probabilities, all of them:
+    the gradient is taken on the model's own log-probabilities, so the samples come from them
+    too (the evaluated policy's no-toggle-back rule would sample from others)."""
+
+    no_toggle_back = False
 
     def __init__(self, model: torch.nn.Module, cfg, vocabulary: Sequence[str], rng: np.random.Generator):
         super().__init__(model, cfg, "gnn_rl", vocabulary)
