@@ -97,13 +97,19 @@ def test_learned_policy_never_toggles_straight_back_to_the_scene_before(ckpt, ca
     appeared = s0.copy()  # a dish came into view after the rack was pulled out: not a return
     appeared.dishes[0].visible = False
     assert returning_toggles(History(s1, 2, before_last=appeared)) == set()
+    loaded = s1.copy()  # a dish set in the rack, the rack pushed in: the cameras lose the dish
+    loaded.apply(next(a for a in loaded.feasible_actions() if a.kind == "place" and a.rack == "bottom"))
+    pushed = loaded.copy()
+    pushed.apply(Action("toggle", "bottom"))
+    assert returning_toggles(History(pushed, 4, before_last=loaded)) == {"bottom"}
+    pushed.dishes[[d.location for d in pushed.dishes].index("bottom")].visible = False  # as perceived
+    assert returning_toggles(History(pushed, 4, before_last=loaded)) == {"bottom"}
     pol = E.LearnedPolicy.load(ckpt)
     (free,) = pol.act([cases[0].prompt], [History(s1, 2)])
     (kept,) = pol.act([cases[0].prompt], [History(s1, 2, before_last=s0)])
     b = kept.pick.refs.index("bottom")
     assert free.pick_probs[b] > 0 and kept.pick_probs[b] == 0.0
     assert kept.pick_probs.sum() == pytest.approx(1.0, abs=1e-5)
-    assert kept.action != Action("toggle", "bottom")
 
 
 def test_evaluate_command_writes_the_report(ckpt, tmp_path):

@@ -89,3 +89,23 @@ def test_demo_command_with_the_expert(tmp_path):
     assert report["packing_efficiency"] == 1.0
     assert all(row["category"] == row["true_category"] for row in report["perceived"])
     assert max(row["position_error_m"] for row in report["perceived"]) < 0.01
+
+
+@pytest.mark.slow
+def test_the_planner_does_not_push_back_a_rack_it_just_pulled_out():
+    from ttp_drake.learning.evaluate import LearnedPolicy
+    from ttp_drake.perception.observation import state_from_observation
+    from ttp_drake.resources import TTP_CHECKPOINT
+
+    scenario = dataclasses.replace(
+        load_scenario(),
+        dishwasher=DishwasherInit(door_rad=layout.DISHWASHER.door_open_rad,
+                                  top_rack_m=layout.rack("top").travel_m))
+    d, ctx = _run(scenario, LearnedPolicy.load(TTP_CHECKPOINT))
+    free = d.GetOutputPort("decision").Eval(ctx)
+    top = free.pick.refs.index("top")
+    before = state_from_observation(d.GetOutputPort("observation").Eval(ctx)).copy()
+    before.rack_out["top"] = False  # the scene the rack was pulled out in
+    d.GetInputPort("state_before_last").FixValue(ctx, before)
+    kept = d.GetOutputPort("decision").Eval(ctx)
+    assert free.pick_probs[top] > 0 and kept.pick_probs[top] == 0.0

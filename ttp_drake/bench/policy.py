@@ -43,7 +43,9 @@ def run(args) -> dict:
     steps = demo.steps[: args.prompt_steps]
     prompt = prompt_from_steps([s.state for s in steps], [s.action for s in steps], pref)
     situation = record_expert(random_scene(rng, 12), pref, "full", rng)
-    states = [History(s.state, t) for t, s in enumerate(situation.steps)]
+    # Each decision with the scene its last action was decided in, as an episode plays them.
+    states = [History(s.state, t, before_last=situation.steps[t - 1].state if t else None)
+              for t, s in enumerate(situation.steps)]
 
     def one(i: int, fresh_prompt: bool) -> float:
         p = Prompt(prompt.steps, prompt.preference) if fresh_prompt else prompt

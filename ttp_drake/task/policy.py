@@ -10,7 +10,8 @@ returns a `Decision` holding the task-domain action, the chosen token indices an
 probabilities it gave every token. It never repairs its own choice: choosing a toggle the
 rules forbid is returned as is, and the rollout reports the episode as failed. A learned
 policy does keep to one rule of its own: it never toggles a part straight back to the scene it
-saw before its last action (`returning_toggles`).
+saw before its last action (`returning_toggles`), and its `Decision.pick_probs` are those it
+chose from.
 
 Batched: `act` takes a list of prompts and a list of histories of the same length (one
 episode each) and returns one decision per episode.
@@ -72,11 +73,13 @@ class History:
     before_last: State | None = None
 
 
-def arrangement(state: State) -> tuple:
+def arrangement(state: State, leave_out: str | None = None) -> tuple:
     """What actions change, without the poses: the door, the racks, and where each visible
-    dish is, by category (dishes of one category are interchangeable)."""
+    dish is, by category (dishes of one category are interchangeable). Dishes in a pushed-in
+    rack, which the cameras do not see, and in the rack `leave_out` are not counted."""
     dishes = sorted((d.category, d.location, -1 if d.candidate is None else d.candidate)
-                    for d in state.dishes if d.visible)
+                    for d in state.dishes
+                    if d.visible and state.rack_out.get(d.location, True) and d.location != leave_out)
     return state.door_open, tuple(sorted(state.rack_out.items())), tuple(dishes)
 
 
@@ -85,10 +88,11 @@ def returning_toggles(h: History) -> set[str]:
     rack pushed in and pulled straight out again, nothing placed or come into view between).
     A policy that decides on the state alone would then face the decision it took there
     again and take it again: a loop (the shipped TTP made up to 17 toggles in one episode that undid
-    the one before, prompted by one of the authors' partial-visibility sessions; docs/prompts.md)."""
+    the one before, prompted by one of the authors' partial-visibility sessions; docs/prompts.md).
+    A rack's own dishes are not compared: a rack pushed in hides them from the cameras, and
+    toggling it moves none of them."""
     if h.before_last is None:
         return set()
-    back = arrangement(h.before_last)
     out = set()
     for part in TOGGLE_TARGETS:
         s = h.state.copy()
@@ -96,7 +100,8 @@ def returning_toggles(h: History) -> set[str]:
             s.apply(Action("toggle", part))
         except InfeasibleAction:
             continue
-        if arrangement(s) == back:
+        rack = part if part in s.rack_out else None
+        if arrangement(s, rack) == arrangement(h.before_last, rack):
             out.add(part)
     return out
 
