@@ -46,6 +46,13 @@ def _run(scenario, policy):
     return d, ctx
 
 
+def _top_rack_out():
+    return dataclasses.replace(
+        load_scenario(),
+        dishwasher=DishwasherInit(door_rad=layout.DISHWASHER.door_open_rad,
+                                  top_rack_m=layout.rack("top").travel_m))
+
+
 @pytest.mark.slow
 def test_closed_dishwasher_first_opens_the_door():
     policy = CountingExpert()
@@ -61,11 +68,7 @@ def test_closed_dishwasher_first_opens_the_door():
 
 @pytest.mark.slow
 def test_open_rack_gets_the_preferred_category_from_what_the_cameras_saw():
-    scenario = dataclasses.replace(
-        load_scenario(),
-        dishwasher=DishwasherInit(door_rad=layout.DISHWASHER.door_open_rad,
-                                  top_rack_m=layout.rack("top").travel_m))
-    d, ctx = _run(scenario, ExpertPolicy())
+    d, ctx = _run(_top_rack_out(), ExpertPolicy())
     decision = d.GetOutputPort("decision").Eval(ctx)
     obs = d.GetOutputPort("observation").Eval(ctx)
     assert obs.observation.door_open and obs.observation.rack_out == {"top": True, "bottom": False}
@@ -97,11 +100,7 @@ def test_the_planner_does_not_push_back_a_rack_it_just_pulled_out():
     from ttp_drake.perception.observation import state_from_observation
     from ttp_drake.resources import TTP_CHECKPOINT
 
-    scenario = dataclasses.replace(
-        load_scenario(),
-        dishwasher=DishwasherInit(door_rad=layout.DISHWASHER.door_open_rad,
-                                  top_rack_m=layout.rack("top").travel_m))
-    d, ctx = _run(scenario, LearnedPolicy.load(TTP_CHECKPOINT))
+    d, ctx = _run(_top_rack_out(), LearnedPolicy.load(TTP_CHECKPOINT))
     free = d.GetOutputPort("decision").Eval(ctx)
     top = free.pick.refs.index("top")
     before = state_from_observation(d.GetOutputPort("observation").Eval(ctx)).copy()
