@@ -213,3 +213,26 @@ def test_the_benchmark_prompt_shows_every_category_of_its_scene():
         session = prompt_session(pref, index, 3, set(categories))
         assert set(categories) <= {d.category for d in session.initial_state.dishes}
         assert len(prompt.steps) == len(session.steps)
+
+
+@pytest.mark.slow
+def test_a_door_left_ajar_by_its_closing_is_pushed_shut_from_where_it_stands():
+    """A closing that left the door 20 degrees open (seen in the 10-dish episode benchmark:
+    16 degrees, read as shut by the planner) is finished by pushing the door on from there."""
+    from ttp_drake.closed_loop import finish_closing
+    from ttp_drake.scenario import DishwasherInit
+    from ttp_drake.step_checks import DOOR_TOLERANCE_RAD
+
+    s = load_scenario()
+    s.dishes = []
+    s.dishwasher = DishwasherInit(door_rad=np.radians(20.0))
+    pref = Preference("cups-only", "top", ("cup",), ("big_bowl",))
+    parts = MakeClosedLoopDiagram(s, ExpertPolicy(), _prompt(pref))
+    sim = Simulator(parts.diagram)
+    sim.AdvanceTo(0.5)
+    dw = parts.diagram.GetOutputPort("dishwasher.state")
+    ajar = float(dw.Eval(sim.get_context())[0])
+    assert ajar > DOOR_TOLERANCE_RAD, "the door stands ajar where it was set"
+    name = finish_closing(parts, sim, parts.workcell, "close door", settle_s=0.5)
+    assert name == "close door (2 pushes)", name
+    assert float(dw.Eval(sim.get_context())[0]) <= DOOR_TOLERANCE_RAD

@@ -198,6 +198,33 @@ def _finish_slide(parts: ClosedLoopDiagram, simulator: Simulator, cell: Workcell
     return done
 
 
+DOOR_PUSHES = 3  # a door left ajar by its closing is pushed again from where it stands
+
+
+def finish_closing(parts: ClosedLoopDiagram, simulator: Simulator, cell: Workcell, name: str,
+                    settle_s: float) -> str:
+    """Push the door on from where it stands while the measured hinge is more than
+    DOOR_TOLERANCE_RAD open (a door more shut than the lift's release angle is only pushed:
+    `primitives.close_door`); the step's name with what that took."""
+    d, ctx = parts.diagram, simulator.get_mutable_context()
+    done = name
+    for push in range(2, DOOR_PUSHES + 1):
+        dw = d.GetOutputPort("dishwasher.state").Eval(ctx)
+        theta = float(dw[0])
+        if theta <= DOOR_TOLERANCE_RAD:
+            break
+        q = d.GetOutputPort("panda.position_measured").Eval(ctx)
+        model = cell.bind(dw, hand_may_touch=True, moved="door")
+        try:
+            waypoints = motions.retime(P.close_door(model, q, ctx.get_time(), theta))
+        except P.CannotExecute as e:  # left where it is; the step's check says so
+            return f"{name} (left at {np.degrees(theta):.0f} deg: {e})"
+        parts.controller.set_plan(parts.controller.GetMyMutableContextFromRoot(ctx), Plan(waypoints, name))
+        _advance(simulator, waypoints[-1].t_s + settle_s)
+        done = f"{name} ({push} pushes)"
+    return done
+
+
 def has_ground_truth(station) -> bool:
     """A simulated station has a plant to report from; a hardware station has none."""
     return station.HasSubsystemNamed("plant")
@@ -400,6 +427,8 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
             elif a.kind == "toggle" and a.target in layout.RACKS:
                 name = _finish_slide(parts, simulator, cell, a.target, 0.0 if was_open else P.RACK_PULL_M,
                                      name, settle_s)
+            elif a.kind == "toggle" and was_open:
+                name = finish_closing(parts, simulator, cell, name, settle_s)
         except SimulationFailed as e:
             report.failure = f"step {t}: {a}: the simulation failed: {e}"
             break
