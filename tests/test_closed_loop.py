@@ -219,7 +219,7 @@ def test_the_benchmark_prompt_shows_every_category_of_its_scene():
 def test_a_door_left_ajar_by_its_closing_is_pushed_shut_from_where_it_stands():
     """A closing that left the door 20 degrees open (seen in the 10-dish episode benchmark:
     16 degrees, read as shut by the planner) is finished by pushing the door on from there."""
-    from ttp_drake.closed_loop import finish_closing
+    from ttp_drake.closed_loop import finish_toggle
     from ttp_drake.scenario import DishwasherInit
     from ttp_drake.step_checks import DOOR_TOLERANCE_RAD
 
@@ -233,6 +233,6 @@ def test_a_door_left_ajar_by_its_closing_is_pushed_shut_from_where_it_stands():
     dw = parts.diagram.GetOutputPort("dishwasher.state")
     ajar = float(dw.Eval(sim.get_context())[0])
     assert ajar > DOOR_TOLERANCE_RAD, "the door stands ajar where it was set"
-    name = finish_closing(parts, sim, parts.workcell, "close door", settle_s=0.5)
+    name = finish_toggle(parts, sim, parts.workcell, "door", True, "close door", settle_s=0.5)
     assert name == "close door (2 pushes)", name
     assert float(dw.Eval(sim.get_context())[0]) <= DOOR_TOLERANCE_RAD

@@ -172,56 +172,39 @@ def _advance(simulator: Simulator, t_s: float) -> None:
         raise SimulationFailed(str(e).splitlines()[0]) from e
 
 
-RACK_STROKES = 3  # a slide whose grip slipped is finished by gripping the handle again
+TOGGLE_TRIES = 3  # a slide whose grip slipped, or a door left ajar, is finished from where it stands
 
-def _finish_slide(parts: ClosedLoopDiagram, simulator: Simulator, cell: Workcell, rack_name: str,
-                  goal_m: float, name: str, settle_s: float) -> str:
-    """Grip the handle again and slide on while the measured slide is short of `goal_m`; the
-    step's name with what that took."""
+
+def finish_toggle(parts: ClosedLoopDiagram, simulator: Simulator, cell: Workcell, part: str,
+                  closing: bool, name: str, settle_s: float) -> str:
+    """Play the part's primitive again from where it stands while the measured joint is short
+    of its goal: a rack's slide (`primitives.move_rack`: the handle gripped again), a door's
+    closing (`primitives.close_door`: a door more shut than the lift's release angle is only
+    pushed). The step's name with what that took; the step's check says whether it got there."""
     d, ctx = parts.diagram, simulator.get_mutable_context()
-    i = 1 if rack_name == "top" else 2
+    i = {"door": 0, "top": 1, "bottom": 2}[part]
+    door = part == "door"
+    goal = 0.0 if closing else (layout.DISHWASHER.door_open_rad if door else P.RACK_PULL_M)
+    tolerance, unit = (DOOR_TOLERANCE_RAD, "pushes") if door else (SLIDE_TOLERANCE_M, "strokes")
+    tries = TOGGLE_TRIES if closing or not door else 1  # a door's opening has no re-try from part-way
     done = name
-    for stroke in range(2, RACK_STROKES + 1):
-        out = float(d.GetOutputPort("dishwasher.state").Eval(ctx)[i])
-        if abs(out - goal_m) <= SLIDE_TOLERANCE_M:
-            break
-        q = d.GetOutputPort("panda.position_measured").Eval(ctx)
-        model = cell.bind(d.GetOutputPort("dishwasher.state").Eval(ctx), hand_may_touch=True,
-                          moved=f"{rack_name}_rack")
-        try:
-            waypoints = motions.retime(P.move_rack(model, q, ctx.get_time(), rack_name, out, goal_m))
-        except P.CannotExecute as e:  # left where it is; a placement there says if it matters
-            return f"{name} (stopped {out:.2f} m out: {e})"
-        parts.controller.set_plan(parts.controller.GetMyMutableContextFromRoot(ctx), Plan(waypoints, name))
-        _advance(simulator, waypoints[-1].t_s + settle_s)
-        done = f"{name} ({stroke} strokes)"
-    return done
-
-
-DOOR_PUSHES = 3  # a door left ajar by its closing is pushed again from where it stands
-
-
-def finish_closing(parts: ClosedLoopDiagram, simulator: Simulator, cell: Workcell, name: str,
-                    settle_s: float) -> str:
-    """Push the door on from where it stands while the measured hinge is more than
-    DOOR_TOLERANCE_RAD open (a door more shut than the lift's release angle is only pushed:
-    `primitives.close_door`); the step's name with what that took."""
-    d, ctx = parts.diagram, simulator.get_mutable_context()
-    done = name
-    for push in range(2, DOOR_PUSHES + 1):
+    for k in range(2, tries + 1):
         dw = d.GetOutputPort("dishwasher.state").Eval(ctx)
-        theta = float(dw[0])
-        if theta <= DOOR_TOLERANCE_RAD:
+        now = float(dw[i])
+        if abs(now - goal) <= tolerance:
             break
         q = d.GetOutputPort("panda.position_measured").Eval(ctx)
-        model = cell.bind(dw, hand_may_touch=True, moved="door")
+        model = cell.bind(dw, hand_may_touch=True, moved="door" if door else f"{part}_rack")
         try:
-            waypoints = motions.retime(P.close_door(model, q, ctx.get_time(), theta))
+            plan = (P.close_door(model, q, ctx.get_time(), now) if door
+                    else P.move_rack(model, q, ctx.get_time(), part, now, goal))
         except P.CannotExecute as e:  # left where it is; the step's check says so
-            return f"{name} (left at {np.degrees(theta):.0f} deg: {e})"
+            where = f"{np.degrees(now):.0f} deg open" if door else f"{now:.2f} m out"
+            return f"{name} (stopped {where}: {e})"
+        waypoints = motions.retime(plan)
         parts.controller.set_plan(parts.controller.GetMyMutableContextFromRoot(ctx), Plan(waypoints, name))
         _advance(simulator, waypoints[-1].t_s + settle_s)
-        done = f"{name} ({push} pushes)"
+        done = f"{name} ({k} {unit})"
     return done
 
 
@@ -424,11 +407,8 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
             _advance(simulator, waypoints[-1].t_s + settle_s)
             if a.kind == "toggle" and not has_ground_truth(parts.station):
                 _record_toggle(parts, ctx, perceived, a)
-            elif a.kind == "toggle" and a.target in layout.RACKS:
-                name = _finish_slide(parts, simulator, cell, a.target, 0.0 if was_open else P.RACK_PULL_M,
-                                     name, settle_s)
-            elif a.kind == "toggle" and was_open:
-                name = finish_closing(parts, simulator, cell, name, settle_s)
+            elif a.kind == "toggle":
+                name = finish_toggle(parts, simulator, cell, str(a.target), was_open, name, settle_s)
         except SimulationFailed as e:
             report.failure = f"step {t}: {a}: the simulation failed: {e}"
             break
