@@ -245,6 +245,25 @@ def test_a_rack_is_pushed_in_from_anywhere_along_its_travel_with_closed_fingerti
         assert x_max == pytest.approx(X_in.translation()[0], abs=3e-3), out
 
 
+def test_the_way_to_a_rack_handle_keeps_the_robot_clear_of_that_rack():
+    """From where the arm let go of a tray in the pulled-out bottom rack (episode benchmark
+    seed 2, scene 0), the move to the handle keeps the whole robot clear of the rack until it
+    is in front of the bar: a straight joint move, which the push's own checks allowed (the
+    hand may touch the rack it moves), came down onto the bar and pressed on it."""
+    from ttp_drake.manipulation.reach import Workcell
+
+    cell = Workcell()
+    dw = (layout.DISHWASHER.door_open_rad, 0.0, P.RACK_PULL_M)
+    q_start = np.array([-1.17, 0.86, -0.60, -1.71, -0.02, 0.90, -1.24])
+    plan = P.move_rack(cell.bind(dw, hand_may_touch=True, moved="bottom_rack"), q_start, 0.0,
+                       "bottom", P.RACK_PULL_M, 0.0)
+    names = [w.keyframe for w in plan]
+    upto = names.index("before the handle")
+    qs = [q_start] + [w.q for w in plan[:upto + 1]]
+    assert all(cell.edge_free(a, b, 0.0, dw) for a, b in zip(qs, qs[1:]))
+    assert not cell.edge_free(q_start, plan[upto].q, 0.0, dw), "the straight move hits the rack"
+
+
 def test_every_primitive_plan_keeps_the_joints_within_their_speed_limits():
     """The door's pull rides a dense arc and plates go down dense straight paths; near a
     wrist singularity two points 2 cm apart are up to half a radian apart, which their

@@ -428,6 +428,31 @@ def test_hand_opens_and_closes_the_door_by_contact():
     assert np.allclose(end[1:], 0.0, atol=1e-3), "both racks stayed in"
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize("bottom_out_m", [0.0, 0.2])
+def test_a_door_swung_shut_stops_against_a_rack_left_part_way_out(bottom_out_m):
+    """The door and the racks collide (the rest of the dishwasher does not): swung shut with
+    the bottom rack 0.2 m out, the door meets the rack's front wall at about 70 deg and goes no
+    further (it had passed through it and been reported shut); with the rack in it shuts."""
+    s = Scenario(dishwasher=DishwasherInit(door_rad=1.2, bottom_rack_m=bottom_out_m))
+    s.cameras, s.dishes = [], []
+    station, sim, ctx = _sim(s)
+    plant = station_plant(station)
+    door = plant.GetJointByName("door_hinge")
+    door.set_angular_rate(plant.GetMyMutableContextFromRoot(ctx), -8.0)
+    least = math.inf
+    for t in np.arange(0.01, 1.5, 0.01):
+        sim.AdvanceTo(t)
+        least = min(least, station.GetOutputPort("dishwasher.state").Eval(ctx)[0])
+    door_rad, _, bottom_m = station.GetOutputPort("dishwasher.state").Eval(ctx)[:3]
+    if bottom_out_m == 0.0:
+        assert door_rad == pytest.approx(0.0, abs=0.02)
+    else:
+        assert math.radians(45) < least < math.radians(80), math.degrees(least)
+        assert door_rad > least
+        assert bottom_m == pytest.approx(bottom_out_m, abs=0.03), "the rack stood, mostly"
+
+
 def test_default_dishes_are_within_reach():
     """A top-down pinch on each default dish's wall (or rim) has an IK solution."""
     s = load_scenario()

@@ -126,7 +126,9 @@ def AddStationModels(plant: MultibodyPlant, scenario: Scenario) -> list[DishInfo
 
 
 def _filter_collisions(plant: MultibodyPlant, scene_graph) -> None:
-    """No collisions inside the robot, inside the dishwasher, or between fixed furniture."""
+    """No collisions inside the robot, inside the dishwasher, or between fixed furniture, except
+    between the door and the racks: a door closed on a rack left part-way out stops against it
+    (it had passed through it and been reported shut)."""
     def geoms(*instance_names):
         bodies = []
         for n in instance_names:
@@ -140,6 +142,8 @@ def _filter_collisions(plant: MultibodyPlant, scene_graph) -> None:
     manager = scene_graph.collision_filter_manager()
     decl = CollisionFilterDeclaration()
     decl.ExcludeWithin(robot).ExcludeWithin(dishwasher).ExcludeWithin(furniture)
+    racks = plant.CollectRegisteredGeometries([plant.GetBodyByName(f"{r}_rack") for r in ("top", "bottom")])
+    decl.AllowBetween(plant.CollectRegisteredGeometries([plant.GetBodyByName("door")]), racks)
     # The arm's base sits on the pedestal.
     base = plant.CollectRegisteredGeometries([plant.GetBodyByName("panda_link0"),
                                               plant.GetBodyByName("panda_link1")])

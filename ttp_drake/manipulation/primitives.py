@@ -93,6 +93,20 @@ def _free_move(model, k: Keyframes, name: str, q_goal, width_m: float, speed_rad
     k.reach(name, moves)
 
 
+def _approach(model, k: Keyframes, name: str, q_goal, width_m: float, what: str) -> None:
+    """`_free_move` to a posture in front of a handle or a face the hand is about to push,
+    the robot kept clear of the part it moves (`model.untouched`): with the hand allowed to
+    touch it on the way, a move to the bottom rack's handle came down onto the bar, pressed on
+    it with 150 N and pushed the rack only part-way in. Where no such move exists (the goal
+    within the checker's padding of the part) the move that may touch it."""
+    if model.untouched is not None:
+        try:
+            return _free_move(model.untouched(), k, name, q_goal, width_m, what=what)
+        except CannotExecute:
+            pass
+    _free_move(model, k, name, q_goal, width_m, what=what)
+
+
 def _X_WO(pose_W) -> RigidTransform:
     """A perceived dish's frame: its position and yaw (the perceived tilt of a resting dish is
     noise)."""
@@ -558,7 +572,7 @@ def move_rack(model, q_start, t0_s: float, rack_name: str, out_now_m: float, out
                 if reach_m == HANDLE_REACHES_M[-1]:
                     raise
         k = Keyframes(q_start, width, t0_s)
-        _free_move(model, k, "before the handle", qa, width, what=f"to the {rack_name} rack handle")
+        _approach(model, k, "before the handle", qa, width, f"to the {rack_name} rack handle")
         k.line("at the handle", model, X_pre, X_grip, 0.8, width, "to the handle")
         if pulling:
             k.hold(PINCH, 0.5, 0.0).hold("pinched", 0.3)
@@ -626,7 +640,7 @@ def _pinch_door_bar(model, q_start, t0_s: float, X_grip: RigidTransform, seed=pa
     X_pre = RigidTransform(X_grip.rotation(), X_grip.translation() - 0.10 * X_grip.rotation().matrix()[:, 2])
     qa = _ik(model, X_pre, seed, "door handle")
     k = Keyframes(q_start, OPEN_M, t0_s)
-    _free_move(model, k, "before the handle", qa, BAR_OPEN_M, what="to the door handle")
+    _approach(model, k, "before the handle", qa, BAR_OPEN_M, "to the door handle")
     k.line("at the handle", model, X_pre, X_grip, 1.0, BAR_OPEN_M, "onto the door handle")
     return k.hold(PINCH, 0.8, 0.0).hold("pinched", 0.5)
 
@@ -658,7 +672,7 @@ def open_door(model, q_start, t0_s: float, pull_rad: float = DOOR_PULL_RAD) -> l
     k.line("off the handle", model, X_rel, X_up, 0.8, BAR_OPEN_M, "off the handle")
     q_above = _ik(model, X_above, k.q, "over the door")
     k.hold("fingers closed", 0.0, 0.0)
-    _free_move(model, k, "over the door", q_above, 0.0, what="over the door")
+    _approach(model, k, "over the door", q_above, 0.0, "over the door")
     k.line("on the door", model, X_above, X_touch, 1.0, 0.0, "onto the door")
     q, t, push = k.q, k.t_s, []
     for i in range(1, 17):  # push along the arc, down to flat
@@ -809,7 +823,7 @@ def _push_door_shut(model, start: motions.Waypoint, X_over: RigidTransform, push
         down = _line(model, X_high, push[0], q_high, 0.0, 1.0, 0.0, "down in front of the door")
     k = Keyframes(start.q, start.width_m, start.t_s)
     k.hold("fingers closed", 0.3, 0.0)
-    _free_move(model, k, "high in front of the door", q_high, 0.0, what="in front of the door")
+    _approach(model, k, "high in front of the door", q_high, 0.0, "in front of the door")
     k.then("in front of the door", down)
     k.line("on the door", model, push[0], push[1], 0.6, 0.0, "onto the door")
     for i, (X_a, X_b) in enumerate(zip(push[1:], push[2:])):

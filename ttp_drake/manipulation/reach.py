@@ -199,13 +199,17 @@ class Workcell:
 
         self.model.holding = lambda category_name, X_GO: among((category_name, X_GO))
         self.model.reaching = (lambda: among(None)) if boxes else None
+        self.model.untouched = lambda: replace(
+            self.model, holding=None, reaching=None, untouched=None,
+            clear=lambda q: self.collision_free(q, width_m, dw),
+            edge_clear=lambda a, b: self.edge_free(a, b, width_m, dw))
         return self.model
 
     def solve(self, X_WG: RigidTransform, dishwasher_q, width_m: float = P.OPEN_M,
               seeds: Iterable = (), hand_may_touch: bool = False) -> np.ndarray | None:
         """A collision-free IK solution for the hand at X_WG, or None."""
         self.model.clear = self.model.edge_clear = self.model.rebind = self.model.holding = None
-        self.model.reaching = None
+        self.model.reaching = self.model.untouched = None
         tried: list[np.ndarray] = []
         for seed in (*seeds, panda.HOME_Q, *motions.RESTARTS):
             try:

@@ -88,6 +88,9 @@ class ArmModel:
     # The same model also keeping the arm and the empty hand clear of the other dishes on
     # the counter: for the moves that reach for one of them.
     reaching: Callable[[], ArmModel] | None = None
+    # The same model with the whole robot kept clear of the door and racks, the part the
+    # primitive moves included: for the moves on the way to a handle, before the hand touches.
+    untouched: Callable[[], ArmModel] | None = None
     # The joint ranges plans keep to (rad): the arm's stops, those of the robot on hardware
     # where they are narrower (an FR3's joint 6 starts at 0.5445 rad, a Panda's at -0.0175).
     q_min: tuple[float, ...] = panda.Q_MIN
