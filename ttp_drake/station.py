@@ -74,6 +74,7 @@ from pydrake.systems.sensors import RgbdSensor
 from ttp_drake.resources import model_path
 from ttp_drake.scenario import Scenario, dish_spawns, spawn_pose_W
 from ttp_drake.scene import panda
+from ttp_drake.task import layout
 
 HAND_KP = 2.0e5  # N/m: a finger 0.4 mm or more short of its target squeezes at the limit
 HAND_KD = 200.0  # N s/m
@@ -142,7 +143,7 @@ def _filter_collisions(plant: MultibodyPlant, scene_graph) -> None:
     manager = scene_graph.collision_filter_manager()
     decl = CollisionFilterDeclaration()
     decl.ExcludeWithin(robot).ExcludeWithin(dishwasher).ExcludeWithin(furniture)
-    racks = plant.CollectRegisteredGeometries([plant.GetBodyByName(f"{r}_rack") for r in ("top", "bottom")])
+    racks = plant.CollectRegisteredGeometries([plant.GetBodyByName(f"{r}_rack") for r in layout.RACKS])
     decl.AllowBetween(plant.CollectRegisteredGeometries([plant.GetBodyByName("door")]), racks)
     # The arm's base sits on the pedestal.
     base = plant.CollectRegisteredGeometries([plant.GetBodyByName("panda_link0"),
