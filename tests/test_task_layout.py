@@ -30,6 +30,15 @@ def test_candidates_lie_inside_the_rack(rack, cat):
         assert -spec.inner_size_m[1] / 2 - 1e-9 <= f.y_min and f.y_max <= spec.inner_size_m[1] / 2 + 1e-9
 
 
+@pytest.mark.parametrize("rack", layout.RACKS)
+def test_a_tray_on_edge_keeps_clear_of_the_racks_side_wall(rack):
+    # A tray that came down 8 mm off towards the wall, with 2.2 mm of room, landed on the
+    # wall's top and tipped (the episode benchmark, traced).
+    wall_y = -layout.rack(rack).inner_size_m[1] / 2
+    gaps = [c.footprint.y_min - wall_y for c in layout.candidates(rack, "tray")]
+    assert min(gaps) >= layout.ON_EDGE_WALL_CLEARANCE_M >= 0.015
+
+
 def test_candidates_overlap_their_neighbours():
     # no fixed slots: placing a dish removes more candidates than its own
     cands = layout.candidates("top", "cup")

@@ -35,6 +35,10 @@ TINE_SLOTS = 4
 TINE_WIDTH_M = 0.005
 TINE_HEIGHT_M = 0.09
 CLEARANCE_M = 0.005  # between neighbouring dishes, and between a dish and a tine
+# A tray stands on its edge, 6.6 cm thick and 20 cm tall: one that arrives a few mm towards
+# the rack's side wall comes down on the wall's top and tips (8 mm off in the hand was traced,
+# against 2.2 mm of room when the grid ran up to the wall). Its row keeps this far from it.
+ON_EDGE_WALL_CLEARANCE_M = 0.015
 
 
 @dataclass(frozen=True)
@@ -222,7 +226,8 @@ def candidates(rack_name: str, category_name: str) -> tuple[Candidate, ...]:
         ys = [y for y in reversed(tine_slots_y(rack_name)) if y + hy <= zone.y_max]
     else:
         zone = upright_zone(rack_name)
-        ys = _grid(zone.y_min, zone.y_max, hy)
+        y_min = zone.y_min + (ON_EDGE_WALL_CLEARANCE_M if probe.on_edge else 0.0)
+        ys = _grid(y_min, zone.y_max, hy)
     xs = _grid(zone.x_min, zone.x_max, hx)
     poses = [(x, y) for x in sorted(xs, reverse=True) for y in ys]
     return tuple(Candidate(i, rack_name, category_name, p) for i, p in enumerate(poses))
