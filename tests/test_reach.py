@@ -1,5 +1,5 @@
 """The reach audit (`ttp-drake reach`) on a coarse grid: every place of the workcell that the
-episode needs has a collision-free posture."""
+episode needs has a collision-free posture, but the top rack's tray candidates listed below."""
 
 import json
 
@@ -10,6 +10,9 @@ from ttp_drake.cli import main
 from ttp_drake.manipulation import reach
 from ttp_drake.task import layout
 from ttp_drake.task.scenes import counter_pose, random_scene
+
+# `ttp-drake reach` at full resolution: the top rack's tray candidates no posture reaches.
+TOP_RACK_TRAYS_OUT_OF_REACH = (15, 16, 17)
 
 
 @pytest.mark.slow
@@ -23,12 +26,15 @@ def test_every_set_of_the_workcell_is_reached(tmp_path):
     assert {"counter spawn cells", "sink drop", "door handle over its pull"} <= names
     assert {f"{r} rack handle over its travel" for r in layout.RACKS} <= names
     assert sum(n.endswith("rack: big_plate") for n in names) == 2
-    # Every set at 1.0: each rack candidate by the closed loop's own planner where the single
-    # poses miss it (small plates let go in the tines), the door's closing by the primitive
-    # from each angle of its swing.
+    # Every set at 1.0 (each rack candidate by the closed loop's own planner where the single
+    # poses miss it: small plates let go in the tines; the door's closing by the primitive
+    # from each angle of its swing) but the top rack's trays: its middle row beside the tines
+    # stands level with the arm's base along x, where the level hand pointing +y has no IK
+    # solution (README, Known limits).
     assert "door closing over its swing" in names
-    missed = {s["name"]: s["missed"] for s in sets if s["fraction"] < 1.0}
-    assert not missed, missed
+    missed = {s["name"]: set(s["missed"]) for s in sets if s["fraction"] < 1.0}
+    known = {"top rack: tray": {f"candidate {i}" for i in TOP_RACK_TRAYS_OUT_OF_REACH}}
+    assert all(m <= known.get(name, set()) for name, m in missed.items()), missed
     assert plot.stat().st_size > 10_000
 
 

@@ -285,7 +285,9 @@ def test_train_guards_resume_force_and_nonfinite_loss(data, tmp_path):
     from ttp_drake.learning.train import Trainer
 
     foreign = tmp_path / "shipped"
-    shutil.copytree(ROOT / "models" / "ttp", foreign, ignore=shutil.ignore_patterns("baselines"))
+    # As shipped: a checkout where the model was retrained also holds its (ignored) trainer state.
+    shutil.copytree(ROOT / "models" / "ttp", foreign,
+                    ignore=shutil.ignore_patterns("baselines", "trainer_state.pt"))
     (foreign / "notes.txt").write_text("not a file of the training run")
     before = (foreign / "model.safetensors").read_bytes()
     with pytest.raises(UserError, match="did not make"):
