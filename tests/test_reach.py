@@ -5,9 +5,11 @@ import json
 
 import numpy as np
 import pytest
+from pydrake.math import RigidTransform
 
 from ttp_drake.cli import main
 from ttp_drake.manipulation import reach
+from ttp_drake.scene import motions, panda
 from ttp_drake.task import layout
 from ttp_drake.task.scenes import counter_pose, random_scene
 
@@ -109,3 +111,18 @@ def test_the_empty_hand_reaching_for_a_dish_keeps_clear_of_the_others():
     assert cell.bind(dw, dishes=[far]).reaching().clear(q)
     assert not cell.bind(dw, dishes=[far, glass]).reaching().clear(q)
     assert cell.bind(dw).clear(q) and cell.bind(dw).reaching is None
+
+
+def test_a_carried_dish_is_checked_against_the_arms_own_links():
+    """The held dish's box rides on the hand, and the robot's bodies do not collide with each
+    other in the checker: without its own rule a carried tray could sweep through the elbow
+    (it did in the episode benchmark, and was knocked along in the fingers)."""
+    cell = reach.Workcell()
+    m = cell.model
+    q = np.array(panda.HOME_Q)
+    m.plant.SetPositions(m.context, m.arm, q)
+    p_W4 = m.plant.GetBodyByName("panda_link4", m.arm).EvalPoseInWorld(m.context).translation()
+    X_GO = motions.tcp_pose(m, q).inverse() @ RigidTransform(p_W4)  # a cup around link 4
+    assert cell.collision_free(q, 0.0, reach.DOOR_OPEN_Q)
+    assert cell.collision_free(q, 0.0, reach.DOOR_OPEN_Q, held=("cup", RigidTransform([0, 0, 0.05])))
+    assert not cell.collision_free(q, 0.0, reach.DOOR_OPEN_Q, held=("cup", X_GO))

@@ -77,7 +77,10 @@ class Workcell:
         hand_bodies = [plant.get_body(i) for i in plant.GetBodyIndices(hand)]
         moving = [plant.GetBodyByName(n, self._dw) for n in ("door", "top_rack", "bottom_rack")]
 
-        def checker(hand_may_touch: bool, moved: str | None = None):
+        upper_arm = [plant.GetBodyByName(f"panda_link{i}", arm) for i in range(5)]
+        hand_body = plant.GetBodyByName("panda_hand", hand)
+
+        def checker(hand_may_touch: bool, moved: str | None = None, holding: bool = False):
             c = SceneGraphCollisionChecker(
                 model=diagram, robot_model_instances=[arm, hand], edge_step_size=0.05,
                 env_collision_padding=ENV_PADDING_M, self_collision_padding=0.0)
@@ -88,6 +91,13 @@ class Workcell:
                     c.SetCollisionFilteredBetween(a, b_, True)
             for name in ("panda_link0", "panda_link1"):
                 c.SetCollisionFilteredBetween(plant.GetBodyByName(name, arm), kitchen, True)
+            if holding:
+                # The held dish's box rides on the hand: against the arm up to the elbow's
+                # forearm link it is checked (a tray carried on edge met link 4 and was knocked
+                # 11 cm along in the fingers, then hit the top rack: episode benchmark --seed 4
+                # scene 15). The hand itself never comes near those links on a valid posture.
+                for link in upper_arm:
+                    c.SetCollisionFilteredBetween(hand_body, link, False)
             if hand_may_touch:  # the door and rack primitives grip handles and push faces
                 # A rack's primitive touches that rack only: the hand that hooked the other
                 # rack's handle on its way to this one dragged it out (and then the door
@@ -116,7 +126,7 @@ class Workcell:
         among = held is not None or bool(dishes)
         key = (hand_may_touch, moved, held is not None, among)
         if key not in self._checkers:
-            self._checkers[key] = self._make_checker(hand_may_touch, moved)
+            self._checkers[key] = self._make_checker(hand_may_touch, moved, held is not None)
         c = self._checkers[key]
         if among and self._held.get(key) != (held, dishes):
             c.RemoveAllAddedCollisionShapes(HELD_GROUP)
