@@ -712,13 +712,15 @@ def test_three_big_plates_stand_in_their_bottom_rack_slots(tmp_path):
 
 @pytest.mark.slow
 def test_a_big_plate_that_comes_down_on_a_tine_is_set_down_again_in_its_slot(monkeypatch):
-    """Two big plates from these counter spots into the bottom rack's first slots: the second,
-    pinched 45 degrees round its rim, came down 5.5 mm across its slot onto a tine's top,
-    stopping the hand 7.6 cm high, and fell over when let go. The closed loop's seat check
-    (measured joints at the release) sets it down again to one side, and it stands."""
+    """Two big plates from these counter spots into the bottom rack's first slots: the second
+    comes down on a tine's top (traced in the episode benchmark: pinched 45 degrees round its
+    rim, 5.5 mm across its slot, the hand stopped 7.6 cm high and the plate fell over when let
+    go). The closed loop's seat check (measured joints at the release) sets it down again to
+    one side, and it stands. (The second spot was (0.71, -0.97) until carried dishes were
+    checked against the arm's own links: the plan from there changed and went straight in.)"""
     from ttp_drake.bench import placements
 
-    monkeypatch.setattr(placements, "COUNTER_XY_M", ((-0.03, -1.03), (0.71, -0.97)))
+    monkeypatch.setattr(placements, "COUNTER_XY_M", ((-0.03, -1.03), (0.65, -0.97)))
     rows = placements.run_sequence("big_plate", "bottom", 2, 180.0)
     assert [r["in_place"] for r in rows] == [True, True], [r.get("offset_mm") for r in rows]
     assert rows[0]["set_down_again"] == 0 and rows[1]["set_down_again"] >= 1
