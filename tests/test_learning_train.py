@@ -139,8 +139,8 @@ def test_ddp_two_processes_train_the_same_model(data, tmp_path):
     a = torch.load(out / "trainer_state.pt", weights_only=True)["model"]
     b = torch.load(single / "trainer_state.pt", weights_only=True)["model"]
     # Not bitwise: each process pads its half's prompts to its own longest, the single process
-    # to the batch's (sums in another order and shape), and gloo's all-reduce differs run to
-    # run. Over 10 updates at lr 0.05, which move a parameter by up to 0.15, the difference
+    # to the batch's (sums in another order and shape), and the difference varies run to run.
+    # Over 10 updates at lr 0.05, which move a parameter by up to 0.15, the difference
     # reached 3.3e-4 and 1.3e-3 in two runs on the tray layout's data (under 1e-4 on the data
     # before; where the growth comes from is not traced). A half batch's gradient left
     # unaveraged would differ by its sampling error, a fair part of an update.

@@ -78,7 +78,7 @@ class Workcell:
         moving = [plant.GetBodyByName(n, self._dw) for n in ("door", "top_rack", "bottom_rack")]
 
         upper_arm = [plant.GetBodyByName(f"panda_link{i}", arm) for i in range(5)]
-        hand_body = plant.GetBodyByName("panda_hand", hand)
+        self._hand_body = plant.GetBodyByName("panda_hand", hand)
 
         def checker(hand_may_touch: bool, moved: str | None = None, holding: bool = False):
             c = SceneGraphCollisionChecker(
@@ -95,9 +95,9 @@ class Workcell:
                 # The held dish's box rides on the hand: against the arm up to the elbow's
                 # forearm link it is checked (a tray carried on edge met link 4 and was knocked
                 # 11 cm along in the fingers, then hit the top rack: episode benchmark --seed 4
-                # scene 15). The hand itself never comes near those links on a valid posture.
+                # scene 15). The hand with it: the full reach audit's figures stayed the same.
                 for link in upper_arm:
-                    c.SetCollisionFilteredBetween(hand_body, link, False)
+                    c.SetCollisionFilteredBetween(self._hand_body, link, False)
             if hand_may_touch:  # the door and rack primitives grip handles and push faces
                 # A rack's primitive touches that rack only: the hand that hooked the other
                 # rack's handle on its way to this one dragged it out (and then the door
@@ -113,7 +113,6 @@ class Workcell:
             return c
 
         self._make_checker = checker
-        self._hand_body = plant.GetBodyByName("panda_hand", hand)
         self._X_HT = plant.GetFrameByName("panda_hand_tcp", hand).GetFixedPoseInBodyFrame()
         self._checkers: dict[tuple, object] = {}
         self._held: dict[tuple, tuple] = {}  # what each holding checker has in the hand

@@ -35,7 +35,7 @@ TINE_SLOTS = 4
 TINE_WIDTH_M = 0.005
 TINE_HEIGHT_M = 0.09
 CLEARANCE_M = 0.005  # between neighbouring dishes, and between a dish and a tine
-# A tray stands on its edge, 6.6 cm thick and 20 cm tall: one that arrives a few mm towards
+# A tray stands on its edge, 6.6 cm thick and 27.6 cm tall: one that arrives a few mm towards
 # the rack's side wall comes down on the wall's top and tips (8 mm off in the hand was traced,
 # against 2.2 mm of room when the grid ran up to the wall). Its row keeps this far from it.
 ON_EDGE_WALL_CLEARANCE_M = 0.015
