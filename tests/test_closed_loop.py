@@ -236,3 +236,33 @@ def test_a_door_left_ajar_by_its_closing_is_pushed_shut_from_where_it_stands():
     name = finish_toggle(parts, sim, parts.workcell, "door", True, "close door", settle_s=0.5)
     assert name == "close door (2 pushes)", name
     assert float(dw.Eval(sim.get_context())[0]) <= DOOR_TOLERANCE_RAD
+
+
+def test_a_dish_seen_fallen_over_at_its_place_fails_its_placement():
+    """A cluster of the tray's colour too wide for a tray on edge, seen new near its place
+    (a tray that caught the rack's handle bar and lay across the rack), fails the placement
+    although the fingers held it until they opened; one seen there before does not."""
+    from ttp_drake.perception import observation as O
+    from ttp_drake.perception.objects import UNKNOWN_CATEGORY, Detection
+    from ttp_drake.step_checks import placement_check
+    from ttp_drake.task import layout
+    from ttp_drake.task.state import Action
+
+    a = Action("place", 1, "bottom", 7)
+    goal = layout.dish_in_rack_pose_W(layout.candidates("bottom", "tray")[7], True)
+    lying = Detection(UNKNOWN_CATEGORY, goal, "bottom", 300, np.zeros(3), np.array([0.27, 0.19, 0.12]),
+                      goal[:3] + [0.04, 0.03, -0.05], "colour says tray but ...", colour_says="tray")
+    state = O.DishwasherState(True, {"top": False, "bottom": True})
+    before = _seen_in_bottom_rack(6)
+    after = O.observation_from_detections(before.detections + [lying], state)
+    why, _ = placement_check(before, after, "tray", a, 0.004)
+    assert why == ("the tray is seen at its place in the bottom rack but not standing as it should: "
+                   "27 x 19 cm across, 12 cm high")
+    # Seen there before this placement (another dish's fall): the fingers' check decides.
+    why, note = placement_check(after, after, "tray", a, 0.004)
+    assert why == "" and "hidden from the cameras" in note
+    # Of another colour: not this dish.
+    other = O.observation_from_detections(
+        before.detections + [Detection(UNKNOWN_CATEGORY, goal, "bottom", 300, np.zeros(3), np.zeros(3),
+                                       goal[:3], "", colour_says="big_plate")], state)
+    assert placement_check(before, other, "tray", a, 0.004)[0] == ""

@@ -287,16 +287,17 @@ def test_every_primitive_plan_keeps_the_joints_within_their_speed_limits():
     assert times == sorted(times) and times[-1] >= raw[-1].t_s
 
 
-def test_a_plate_comes_down_over_its_slot_from_above_every_dish_its_rack_may_hold():
-    """The third big plate of the bottom rack (behind the first in its slot's row): the arm's
-    carry ends high over the slot, the plate's lowest point above the tallest dish a rack
-    holds, and the plate comes straight down from there (arriving at the top of the approach
-    directly, it ran into the first plate's top in physics)."""
+@pytest.mark.parametrize("cat, cand", [("big_plate", 2), ("tray", 23)])
+def test_a_dish_on_edge_comes_down_over_its_place_from_above_every_dish_its_rack_may_hold(cat, cand):
+    """The third big plate of the bottom rack (behind the first in its slot's row), a tray at
+    the front row: the arm's carry ends high over the place, the dish's lowest point above the
+    tallest dish a rack holds, and the dish comes straight down from there (arriving at the
+    top of the approach directly, the plate ran into the first plate's top in physics, and the
+    tray, still turning, caught the pulled-out rack's handle bar)."""
     m = motions.arm_model()
-    cat = "big_plate"
     pose = _pose([0.05, -0.90, layout.COUNTER_TOP_Z_M + category(cat).half_extents_m[2]])
     out = P.RACK_PULL_M
-    target = rack_target_W("bottom", layout.candidates("bottom", cat)[2], out)
+    target = rack_target_W("bottom", layout.candidates("bottom", cat)[cand], out)
     q0 = np.array(motions.panda.HOME_Q)
     plan, g, v = _first_place_plan(m, cat, pose, target, q0)
     X_place, X_OG = P.place_pose(cat, pose, g.X_WG, target, v)
@@ -441,3 +442,19 @@ def test_an_fr3_is_planned_within_its_own_joint_ranges():
     # and a plan's margin is measured against the robot's range
     margin = P.joint_margin_rad([motions.Waypoint(0.0, q, 0.0)], fr3.q_min, fr3.q_max)
     assert margin == pytest.approx(0.3 - 0.5445)
+
+
+@pytest.mark.parametrize("cat", ["big_bowl", "small_plate"])
+def test_a_dish_is_lifted_above_the_tallest_dish_the_counter_may_hold_before_it_is_carried(cat):
+    """The lift ends with the dish's lowest point LIFT_CLEAR_M over a glass's top: lifted
+    PLACE_ABOVE_M over its pinch, a big bowl carried off hung 3 mm below the top of a glass
+    beside it and knocked it over (in physics)."""
+    m = motions.arm_model()
+    hz = category(cat).half_extents_m[2]
+    pose = _pose([0.30, -0.95, layout.COUNTER_TOP_Z_M + hz])
+    target = rack_target_W("bottom", layout.candidates("bottom", cat)[0], P.RACK_PULL_M)
+    plan, g, _ = _first_place_plan(m, cat, pose, target, np.array(motions.panda.HOME_Q))
+    lifted = motions.tcp_pose(m, motions.keyframe(plan, "lifted").q).translation()[2]
+    lowest = lifted - (g.X_WG.translation()[2] - (pose[2] - hz))
+    glass_top = layout.COUNTER_TOP_Z_M + 2 * category("glass").half_extents_m[2]
+    assert lowest >= glass_top + P.LIFT_CLEAR_M - 2e-3, (lowest, glass_top)  # the line's IK: 1 mm

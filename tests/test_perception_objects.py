@@ -124,6 +124,7 @@ def test_colour_contradicted_by_size_is_unknown_with_the_reason():
     assert [x.category for x in res.detections] == [UNKNOWN_CATEGORY]
     why = res.detections[0].reason
     assert "small_plate" in why and "height" in why and "nearest a big_bowl" in why
+    assert res.detections[0].colour_says == "small_plate"  # what a placement check asks of it
 
 
 def test_empty_scene_has_no_detections():

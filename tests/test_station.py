@@ -641,7 +641,8 @@ def test_two_trays_set_down_side_by_side_stand_where_the_expert_puts_them():
     """Two trays picked from the counter and set on edge by the closed loop's own planner at
     the bottom rack's first two free candidates (the second 5 mm beside the first): both stand
     within 1 cm of their candidate (let go 1 cm up, a tray slid 10-14 mm as it landed, into
-    its neighbour's place)."""
+    its neighbour's place), on edge (the second, brought straight down from above the first,
+    leaned in the pads onto the first's top and pushed it over 5 degrees)."""
     from ttp_drake.manipulation import grasps as G
     from ttp_drake.manipulation import primitives as P
     from ttp_drake.manipulation.actions import plan_place, rack_target_W
@@ -666,7 +667,12 @@ def test_two_trays_set_down_side_by_side_stand_where_the_expert_puts_them():
         cand = state.remaining_candidates("bottom", cat)[0]
         state.apply(Action("place", i, "bottom", cand.index))
         grasps = G.select_grasps(model, cat, pose, q, top_k=12)
-        _, plan = plan_place(model, cat, pose, rack_target_W("bottom", cand, out), q, t, grasps, "bottom")
+        # The trays already in the rack, as the closed loop passes its perceived neighbours.
+        half = np.asarray(category(cat).half_extents_m)
+        beside = [(dish_poses(station, ctx)[n].translation(),
+                   np.abs(dish_poses(station, ctx)[n].rotation().matrix()) @ half) for n, _ in placed]
+        _, plan = plan_place(model, cat, pose, rack_target_W("bottom", cand, out), q, t, grasps, "bottom",
+                             beside)
         plan = motions.retime(plan)
         motions.run_waypoints(sim, station, plan + [W(plan[-1].t_s + 1.0, plan[-1].q, P.OPEN_M)])
         q, t = plan[-1].q, plan[-1].t_s + 1.0
@@ -716,11 +722,13 @@ def test_a_big_plate_that_comes_down_on_a_tine_is_set_down_again_in_its_slot(mon
     comes down on a tine's top (traced in the episode benchmark: pinched 45 degrees round its
     rim, 5.5 mm across its slot, the hand stopped 7.6 cm high and the plate fell over when let
     go). The closed loop's seat check (measured joints at the release) sets it down again to
-    one side, and it stands. (The second spot was (0.71, -0.97) until carried dishes were
-    checked against the arm's own links: the plan from there changed and went straight in.)"""
+    one side, and it stands. (The second spot has moved as planning changed and its plan from
+    there went straight in: from (0.71, -0.97) when carried dishes were checked against the
+    arm's own links, from (0.65, -0.97) when on-edge dishes came down over their place from
+    above.)"""
     from ttp_drake.bench import placements
 
-    monkeypatch.setattr(placements, "COUNTER_XY_M", ((-0.03, -1.03), (0.65, -0.97)))
+    monkeypatch.setattr(placements, "COUNTER_XY_M", ((-0.03, -1.03), (0.65, -1.02)))
     rows = placements.run_sequence("big_plate", "bottom", 2, 180.0)
     assert [r["in_place"] for r in rows] == [True, True], [r.get("offset_mm") for r in rows]
     assert rows[0]["set_down_again"] == 0 and rows[1]["set_down_again"] >= 1

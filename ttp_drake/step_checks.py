@@ -18,11 +18,13 @@ from ttp_drake.perception.objects import DetectionResult
 from ttp_drake.perception.observation import Perceived
 from ttp_drake.perception.segmentation import TOO_LARGE, Rejected
 from ttp_drake.task import layout
+from ttp_drake.task.categories import category
 from ttp_drake.task.state import Action
 
 DOOR_TOLERANCE_RAD = 0.15
 SLIDE_TOLERANCE_M = 0.02
 PLACE_SEEN_M = 0.06  # a placed dish must be seen this close to its candidate
+SAME_CLUSTER_M = 0.03  # a cluster seen this close to one seen before is that one
 HELD_WIDTH_M = 0.002  # closed fingers at least this far apart hold something (a dish's wall: 4 mm)
 
 
@@ -62,6 +64,22 @@ def rack_candidates(perceived: Perceived, rack_name: str, category_name: str) ->
             if not od.on_counter and od.category == category_name and det.area == rack_name]
 
 
+def _new_misshapen(before: Perceived, after: Perceived, category_name: str, rack_name: str, goal_W):
+    """A cluster the colour of the category that its size rules out (a dish fallen over),
+    seen in the rack after and not before, within the dish's reach of its place (`goal_W`)."""
+    reach_m = max(category(category_name).half_extents_m)
+
+    def misshapen(p: Perceived):
+        return [d for d, _ in p.left_out if d.colour_says == category_name and d.area == rack_name]
+
+    old = [d.mean_W[:2] for d in misshapen(before)]
+    for d in misshapen(after):
+        near = float(np.hypot(*(d.mean_W[:2] - np.asarray(goal_W[:2]))))
+        if near <= reach_m and not any(np.hypot(*(d.mean_W[:2] - o)) < SAME_CLUSTER_M for o in old):
+            return d
+    return None
+
+
 def placement_check(before: Perceived, after: Perceived, category_name: str, a: Action,
                     held_m: float | None, empty: float | None = None) -> tuple[str, str]:
     """(why the placement failed or '', a note) from what the cameras saw before and after,
@@ -71,7 +89,8 @@ def placement_check(before: Perceived, after: Perceived, category_name: str, a: 
 
     The placed dish is what the cameras see in the rack after and did not see before (the
     dishes of its category there, by candidate): it must stand within PLACE_SEEN_M of its
-    candidate, so a neighbour seen near the place does not pass for it. A dish not detected
+    candidate, so a neighbour seen near the place does not pass for it. A cluster of its colour
+    seen new near the place that its size rules out is the dish fallen over. A dish not detected
     at all may be hidden there (behind a bigger dish, under the other rack): it was placed if
     it was in the hand when the fingers opened and the cameras do not see through where it
     would stand (a cup that swung out of the fingers on the way, a plate that toppled off the
@@ -87,6 +106,11 @@ def placement_check(before: Perceived, after: Perceived, category_name: str, a: 
         return "", ""
     if off:
         return f"the {category_name} is seen in the {a.rack} rack {100 * min(off):.0f} cm from its place", ""
+    fallen = _new_misshapen(before, after, category_name, a.rack, goal)
+    if fallen is not None:
+        long_m, short_m, high_m = (100 * v for v in fallen.extents_m)
+        return (f"the {category_name} is seen at its place in the {a.rack} rack but not standing as it "
+                f"should: {long_m:.0f} x {short_m:.0f} cm across, {high_m:.0f} cm high"), ""
     if held_m is not None and held_m < HELD_WIDTH_M:
         return (f"the {category_name} is not seen at its place in the {a.rack} rack and was not in the "
                 f"hand when it opened ({1000 * held_m:.1f} mm between the fingers)"), ""

@@ -20,7 +20,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
-from ttp_drake.manipulation.clearance import holding_clear, palm_clear
+from ttp_drake.manipulation.clearance import dish_points_O, hits_boxes, holding_clear, palm_clear
 from ttp_drake.manipulation.grasps import Grasp, yaw_of
 from ttp_drake.manipulation.joint_planner import rrt_connect
 from ttp_drake.manipulation.keyframes import PINCH, RELEASE, CannotExecute, Keyframes
@@ -314,6 +314,18 @@ def kept_upright(model, X_GO: RigidTransform, max_tilt_rad: float):
     return replace(model, clear=clear, edge_clear=edge_clear, holding=None, reaching=None)
 
 
+# A big bowl lifted PLACE_ABOVE_M over its pinch and carried off hung 3 mm lower than the top
+# of a glass standing 11 cm away and knocked it over (in physics, episode benchmark --seed 4
+# scene 13): the carry's checks keep the held dish's box HELD_SHRINK_M inside the dish, so a
+# carry that starts that close to a neighbour's top is not seen to graze it.
+LIFT_CLEAR_M = 0.02
+
+
+def _tallest_on_counter_m() -> float:
+    """Height of the tallest dish standing on the counter as the scenes put them."""
+    return max(2.0 * category(name).half_extents_m[2] for name in CATEGORY_NAMES)
+
+
 def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str, pose_W,
                    target_W, variant: PlaceVariant = PlaceVariant(),
                    beside: Sequence[tuple[np.ndarray, np.ndarray]] = ()) -> list[motions.Waypoint]:
@@ -324,6 +336,9 @@ def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str
     X_place, X_OG = place_pose(category_name, pose_W, grasp.X_WG, target_W, variant)
     above_m = PLACE_ABOVE_M
     lift_z = max(grasp.X_WG.translation()[2], X_place.translation()[2]) + above_m
+    # The dish's lowest point rises LIFT_CLEAR_M above the tallest dish the counter may hold.
+    below_m = grasp.X_WG.translation()[2] - (float(pose_W[2]) - category(category_name).half_extents_m[2])
+    lift_z = max(lift_z, layout.COUNTER_TOP_Z_M + _tallest_on_counter_m() + LIFT_CLEAR_M + below_m)
     X_lift = RigidTransform(grasp.X_WG.rotation(), [*grasp.X_WG.translation()[:2], lift_z])
     approach = place_approach(X_place, X_OG.inverse(), category_name, above_m, beside)
     picked = _pick(model, q_start, t0_s, grasp, X_lift)
@@ -336,7 +351,8 @@ def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str
         k = Keyframes.after(picked.waypoints)
         # The plate's lowest point at the top of the approach is above_m + the drop over the floor.
         arrive = _arrive_from_above(model, q_above, approach[0], X_OG.inverse(), category_name,
-                                    -(above_m + variant.drop_m)) if category_name in layout.IN_TINES else []
+                                    -(above_m + variant.drop_m), beside) \
+            if category_name in layout.STAND_ON_EDGE else []
         q_arrive = arrive[0].q if arrive else q_above
         _free_move(carrying, k, "over the target", q_arrive, 0.0, 0.8, 1.5, "carrying over the target")
         k.then("above the release", arrive[1:])
@@ -425,14 +441,16 @@ def put_back(model, q_measured, t0_s: float, category_name: str, pose_W, q_pinch
     return k.line("clear", model, X_down, X_over, 0.8, OPEN_M, "up again").waypoints
 
 
-# A plate is carried to above every dish its rack may hold before it comes down over its
-# slot: the arm's free move ends at the top of the approach (PLACE_ABOVE_M over the release,
-# below the tops of dishes already standing in the rack), and a plate arriving there along
-# its slot's row ran into the top of the plate standing in the same row (in physics, `ttp-drake
-# bench placements --dishes 3`: the third big plate of the bottom rack, at both yaws). The
-# plate's lowest point arrives ARRIVE_CLEAR_M above the tallest dish a rack holds. (Trays set
-# down this way: 7 of 8 in their place against 6 of 8, `--category tray --dishes 3`; too few to
-# change them without an episode benchmark.)
+# A dish on edge is carried to above every dish its rack may hold before it comes down over
+# its place: the arm's free move ends at the top of the approach (PLACE_ABOVE_M over the
+# release, below the tops of dishes already standing in the rack), and a plate arriving there
+# along its slot's row ran into the top of the plate standing in the same row (in physics,
+# `ttp-drake bench placements --dishes 3`: the third big plate of the bottom rack, at both
+# yaws). A tray, turned 90 degrees on the way, still turns as that move ends: in the episode
+# benchmark (`--seed 4`, scene 13) its lower corner, 14 cm below the hand and 6 degrees from
+# upright, caught the pulled-out bottom rack's handle bar, was pulled 11 cm out of the fingers
+# and lay across the rack. The dish's lowest point arrives ARRIVE_CLEAR_M above the tallest
+# dish a rack holds, already turned, and comes straight down.
 ARRIVE_CLEAR_M = 0.02
 
 
@@ -444,19 +462,34 @@ def _tallest_in_rack_m() -> float:
     return max(height(name) for name in CATEGORY_NAMES)
 
 
+# A tray hangs from a pinch on its top wall and leans in the pads as the arm turns it on edge:
+# 1.4 to 4.3 degrees when it came down straight beside a tray standing 5 mm away (in
+# physics, tests/test_station.py), its bottom edge 7-20 mm to the side, onto that tray's top.
+# Plates stand between tines, which keep them apart.
+LEAN_SWING_M = 0.015
+
+
 def _arrive_from_above(model, q_above, X_above: RigidTransform, X_GO: RigidTransform, category_name: str,
-                       floor_below_m: float) -> list[motions.Waypoint]:
+                       floor_below_m: float, beside: Sequence[tuple[np.ndarray, np.ndarray]] = ()
+                       ) -> list[motions.Waypoint]:
     """Waypoints (times from 0) from high over the target straight down to X_above: at first
     the held dish's lowest point ARRIVE_CLEAR_M above the tallest dish its rack may hold, the
     rack's floor lying `floor_below_m` (negative) from that point with the hand at X_above.
-    [] when X_above is high enough already, or the arm cannot reach the pose above it (it
-    then arrives at X_above directly)."""
+    [] when X_above is high enough already, the arm cannot reach the pose above it, or a
+    tray would come down within LEAN_SWING_M of a dish `beside` its place (boxes: centre,
+    half-extents): it then arrives at X_above directly."""
     rise = floor_below_m + _tallest_in_rack_m() + ARRIVE_CLEAR_M
     if rise <= 0.0:
         return []
     X_high = RigidTransform(X_above.rotation(), X_above.translation() + [0.0, 0.0, rise])
     if not holding_clear(X_high, X_GO, category_name, 0.0):
         return []
+    if category_name not in layout.IN_TINES and beside:
+        pts_O = dish_points_O(category_name)
+        for u in np.linspace(0.0, 1.0, 9):
+            X = RigidTransform(X_above.rotation(), X_above.translation() + [0.0, 0.0, u * rise]) @ X_GO
+            if hits_boxes((X.rotation().matrix() @ pts_O.T).T + X.translation(), beside, LEAN_SWING_M):
+                return []
     try:
         q_high = motions.solve_ik(model, X_high, q_above)
         return motions.straight_line(model, X_high, X_above, q_high, 0.0, 0.6 + 4.0 * rise, 0.0)

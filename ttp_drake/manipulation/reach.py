@@ -139,10 +139,14 @@ class Workcell:
             # into another (in physics, episode benchmark scene 19): the cameras then saw the
             # two as one cluster too large for a dish, and the episode ended with both left.
             # The empty hand on its way to a glass swept another glass into it (scene 14).
+            # Against a carried dish's shrunk box the other dishes grow by as much: a big bowl
+            # carried off grazed a glass's top by 3 mm and knocked it over (scene 13 of --seed 4).
+            grow_m = HELD_SHRINK_M if held is not None else 0.0
             c.RemoveAllAddedCollisionShapes(COUNTER_DISHES_GROUP)
             for centre, half in dishes:
                 c.AddCollisionShapeToFrame(COUNTER_DISHES_GROUP, self._plant.world_frame(),
-                                           Box(*(2.0 * np.asarray(half, float))), RigidTransform(centre))
+                                           Box(*(2.0 * (np.asarray(half, float) + grow_m))),
+                                           RigidTransform(centre))
             self._held[key] = (held, dishes)
         return c
 

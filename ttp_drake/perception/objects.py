@@ -59,6 +59,9 @@ class Detection:
     # The cluster's points: indices into the cloud it was detected in (the fused cloud of the
     # same evaluation), so the grasp stage works on the very points this dish was seen as.
     indices: np.ndarray | None = None
+    # The category its colour says, where the size ruled that out (unknown): a tray fallen
+    # over in a rack is too wide for a tray on edge.
+    colour_says: str = ""
 
     @property
     def p_WO(self) -> np.ndarray:
@@ -149,7 +152,7 @@ def detect(cloud: Cloud, cfg: DetectorConfig = DetectorConfig(), areas: dict | N
         median = np.median(cloud.rgb[cl.indices], axis=0)
         in_rack = cl.area in ("top", "bottom")
         name = classify.classify_colour(median, cfg.colour)
-        reason = ""
+        reason, colour_says = "", ""
         if name == "neutral":  # the points' labels agreed on a hue, their median did not
             name, reason = UNKNOWN_CATEGORY, "median colour has no hue"
         elif name == UNKNOWN_CATEGORY:
@@ -159,10 +162,11 @@ def detect(cloud: Cloud, cfg: DetectorConfig = DetectorConfig(), areas: dict | N
             ok, why = classify.size_consistent(name, ext, in_rack, cfg.size_tol_m)
             if not ok:
                 near = classify.nearest_known_object(ext, in_rack)
+                colour_says = name
                 name, reason = UNKNOWN_CATEGORY, f"{why}; its size is nearest a {near}"
                 pose, ext = estimate_pose(name, xyz, cl.support_z_m, in_rack)
         out.detections.append(Detection(name, pose, cl.area, len(cl.indices), median, ext,
-                                        xyz.mean(axis=0), reason, np.asarray(cl.indices)))
+                                        xyz.mean(axis=0), reason, np.asarray(cl.indices), colour_says))
     # A stable order (by area, then x, then y) so that refs repeat from frame to frame.
     out.detections.sort(key=lambda d: (WORK_AREA_NAMES.index(d.area), round(d.pose_W[0], 3),
                                        round(d.pose_W[1], 3)))
