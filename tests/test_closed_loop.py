@@ -241,10 +241,11 @@ def test_a_door_left_ajar_by_its_closing_is_pushed_shut_from_where_it_stands():
 def test_a_dish_seen_fallen_over_at_its_place_fails_its_placement():
     """A cluster of the tray's colour too wide for a tray on edge, seen new near its place
     (a tray that caught the rack's handle bar and lay across the rack), fails the placement
-    although the fingers held it until they opened; one seen there before does not."""
+    although the fingers held it until they opened, and is remembered at its candidate; one
+    seen there before does not."""
     from ttp_drake.perception import observation as O
     from ttp_drake.perception.objects import UNKNOWN_CATEGORY, Detection
-    from ttp_drake.step_checks import placement_check
+    from ttp_drake.step_checks import placement_check, seen_fallen_at_place
     from ttp_drake.task import layout
     from ttp_drake.task.state import Action
 
@@ -258,6 +259,14 @@ def test_a_dish_seen_fallen_over_at_its_place_fails_its_placement():
     why, _ = placement_check(before, after, "tray", a, 0.004)
     assert why == ("the tray is seen at its place in the bottom rack but not standing as it should: "
                    "27 x 19 cm across, 12 cm high")
+    # It is in the rack and takes its candidate: remembered there, the planner sends no dish onto it.
+    assert seen_fallen_at_place(before, after, "tray", a) is lying
+    def trays_at(p):
+        return sorted(d.candidate for d in O.state_from_observation(p).dishes if d.category == "tray")
+
+    assert trays_at(after) == [6]
+    placed = [O.PlacedDish("tray", "bottom", 6), O.PlacedDish("tray", "bottom", 7)]
+    assert trays_at(O.with_remembered(after, placed)) == [6, 7]
     # Seen there before this placement (another dish's fall): the fingers' check decides.
     why, note = placement_check(after, after, "tray", a, 0.004)
     assert why == "" and "hidden from the cameras" in note

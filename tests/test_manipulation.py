@@ -287,23 +287,26 @@ def test_every_primitive_plan_keeps_the_joints_within_their_speed_limits():
     assert times == sorted(times) and times[-1] >= raw[-1].t_s
 
 
-@pytest.mark.parametrize("cat, cand", [("big_plate", 2), ("tray", 23)])
-def test_a_dish_on_edge_comes_down_over_its_place_from_above_every_dish_its_rack_may_hold(cat, cand):
+@pytest.mark.parametrize("cat, rack, cand", [("big_plate", "bottom", 2), ("tray", "bottom", 23),
+                                             ("big_bowl", "bottom", 0), ("cup", "top", 2)])
+def test_a_dish_comes_down_over_its_place_from_above_every_dish_its_rack_may_hold(cat, rack, cand):
     """The third big plate of the bottom rack (behind the first in its slot's row), a tray at
-    the front row: the arm's carry ends high over the place, the dish's lowest point above the
-    tallest dish a rack holds, and the dish comes straight down from there (arriving at the
-    top of the approach directly, the plate ran into the first plate's top in physics, and the
-    tray, still turning, caught the pulled-out rack's handle bar)."""
+    the front row, a big bowl beside two plates, a cup in the top rack: the arm's carry ends
+    high over the place, the dish's lowest point above the tallest dish a rack holds, and the
+    dish comes straight down from there. Arriving at the top of the approach directly, in
+    physics the plate ran into the first plate's top, the tray, still turning, caught the
+    pulled-out rack's handle bar, the bowl's foot met the rack and pushed it 8 cm in, and the
+    cup was let go leaning 40 degrees on a tine."""
     m = motions.arm_model()
     pose = _pose([0.05, -0.90, layout.COUNTER_TOP_Z_M + category(cat).half_extents_m[2]])
     out = P.RACK_PULL_M
-    target = rack_target_W("bottom", layout.candidates("bottom", cat)[cand], out)
+    target = rack_target_W(rack, layout.candidates(rack, cat)[cand], out)
     q0 = np.array(motions.panda.HOME_Q)
     plan, g, v = _first_place_plan(m, cat, pose, target, q0)
     X_place, X_OG = P.place_pose(cat, pose, g.X_WG, target, v)
     top = P.place_approach(X_place, X_OG.inverse(), cat, P.PLACE_ABOVE_M)[0] @ X_OG.inverse()
     pts = C.dish_points_O(cat).T
-    floor = layout.rack("bottom").floor_z_m
+    floor = layout.rack(rack).floor_z_m
     held = [motions.tcp_pose(m, w.q) @ X_OG.inverse() for w in plan if w.width_m == 0.0]
     over = [X for X in held if np.linalg.norm(X.translation()[:2] - top.translation()[:2]) < 0.005]
     lowest = float(np.min(over[0].multiply(pts)[2]))

@@ -53,6 +53,7 @@ from ttp_drake.step_checks import (
     SLIDE_TOLERANCE_M,
     lumps_on_counter,
     placement_check,
+    seen_fallen_at_place,
     seen_near,
     toggle_check,
 )
@@ -438,7 +439,10 @@ def run_episode(parts: ClosedLoopDiagram, simulator: Simulator, max_steps: int =
                 views = fusion.depth_views(fusion.GetMyContextFromRoot(ctx))
                 empty = empty_fraction(od.category, X_WO, views)
                 why, step.note = placement_check(seen, after, od.category, a, held_m, empty)
-                if not why:
+                # A dish fallen over at its place is still in the rack and takes its candidate:
+                # forgotten, the planner sent the next dish onto it (a small bowl onto a cup
+                # that leant 40 degrees on a tine, twice).
+                if not why or seen_fallen_at_place(seen, after, od.category, a) is not None:
                     placed.append(PlacedDish(od.category, a.rack, a.candidate))
             elif held_m is not None and held_m < HELD_WIDTH_M:
                 why = (f"the {od.category} was not in the hand when it opened over the sink "

@@ -14,7 +14,7 @@ import numpy as np
 
 from ttp_drake.manipulation import primitives as P
 from ttp_drake.perception.free_space import EMPTY_FRACTION
-from ttp_drake.perception.objects import DetectionResult
+from ttp_drake.perception.objects import Detection, DetectionResult
 from ttp_drake.perception.observation import Perceived
 from ttp_drake.perception.segmentation import TOO_LARGE, Rejected
 from ttp_drake.task import layout
@@ -64,17 +64,19 @@ def rack_candidates(perceived: Perceived, rack_name: str, category_name: str) ->
             if not od.on_counter and od.category == category_name and det.area == rack_name]
 
 
-def _new_misshapen(before: Perceived, after: Perceived, category_name: str, rack_name: str, goal_W):
-    """A cluster the colour of the category that its size rules out (a dish fallen over),
-    seen in the rack after and not before, within the dish's reach of its place (`goal_W`)."""
+def seen_fallen_at_place(before: Perceived, after: Perceived, category_name: str,
+                         a: Action) -> Detection | None:
+    """A cluster the colour of the category that its size rules out (the dish fallen over),
+    seen in the rack after and not before, within the dish's reach of its place."""
+    goal = layout.dish_in_rack_pose_W(layout.candidates(a.rack, category_name)[a.candidate], True)
     reach_m = max(category(category_name).half_extents_m)
 
     def misshapen(p: Perceived):
-        return [d for d, _ in p.left_out if d.colour_says == category_name and d.area == rack_name]
+        return [d for d, _ in p.left_out if d.colour_says == category_name and d.area == a.rack]
 
     old = [d.mean_W[:2] for d in misshapen(before)]
     for d in misshapen(after):
-        near = float(np.hypot(*(d.mean_W[:2] - np.asarray(goal_W[:2]))))
+        near = float(np.hypot(*(d.mean_W[:2] - goal[:2])))
         if near <= reach_m and not any(np.hypot(*(d.mean_W[:2] - o)) < SAME_CLUSTER_M for o in old):
             return d
     return None
@@ -106,7 +108,7 @@ def placement_check(before: Perceived, after: Perceived, category_name: str, a: 
         return "", ""
     if off:
         return f"the {category_name} is seen in the {a.rack} rack {100 * min(off):.0f} cm from its place", ""
-    fallen = _new_misshapen(before, after, category_name, a.rack, goal)
+    fallen = seen_fallen_at_place(before, after, category_name, a)
     if fallen is not None:
         long_m, short_m, high_m = (100 * v for v in fallen.extents_m)
         return (f"the {category_name} is seen at its place in the {a.rack} rack but not standing as it "

@@ -349,10 +349,9 @@ def pick_and_place(model, q_start, t0_s: float, grasp: Grasp, category_name: str
 
     def build(q_above):
         k = Keyframes.after(picked.waypoints)
-        # The plate's lowest point at the top of the approach is above_m + the drop over the floor.
+        # The dish's lowest point at the top of the approach is above_m + the drop over the floor.
         arrive = _arrive_from_above(model, q_above, approach[0], X_OG.inverse(), category_name,
-                                    -(above_m + variant.drop_m), beside) \
-            if category_name in layout.STAND_ON_EDGE else []
+                                    -(above_m + variant.drop_m), beside)
         q_arrive = arrive[0].q if arrive else q_above
         _free_move(carrying, k, "over the target", q_arrive, 0.0, 0.8, 1.5, "carrying over the target")
         k.then("above the release", arrive[1:])
@@ -441,16 +440,18 @@ def put_back(model, q_measured, t0_s: float, category_name: str, pose_W, q_pinch
     return k.line("clear", model, X_down, X_over, 0.8, OPEN_M, "up again").waypoints
 
 
-# A dish on edge is carried to above every dish its rack may hold before it comes down over
-# its place: the arm's free move ends at the top of the approach (PLACE_ABOVE_M over the
-# release, below the tops of dishes already standing in the rack), and a plate arriving there
-# along its slot's row ran into the top of the plate standing in the same row (in physics,
-# `ttp-drake bench placements --dishes 3`: the third big plate of the bottom rack, at both
-# yaws). A tray, turned 90 degrees on the way, still turns as that move ends: in the episode
-# benchmark (`--seed 4`, scene 13) its lower corner, 14 cm below the hand and 6 degrees from
-# upright, caught the pulled-out bottom rack's handle bar, was pulled 11 cm out of the fingers
-# and lay across the rack. The dish's lowest point arrives ARRIVE_CLEAR_M above the tallest
-# dish a rack holds, already turned, and comes straight down.
+# A dish is carried to above every dish its rack may hold before it comes down over its
+# place: the arm's free move ends at the top of the approach (PLACE_ABOVE_M over the release,
+# below the tops of dishes already standing in the rack and of the rack's walls), and its
+# last stretch, checked with the held box 1 cm inside the dish, comes down at a slant into the
+# rack. Seen in physics: a plate arriving along its slot's row ran into the top of the plate
+# standing in the same row (`ttp-drake bench placements --dishes 3`: the third big plate of
+# the bottom rack, at both yaws). In the episode benchmark (`--seed 4`): a tray still turning
+# as that move ended caught the pulled-out bottom rack's handle bar with its lower corner and
+# lay across the rack (scene 13); a big bowl's foot met the bottom rack and pushed it 8 cm in,
+# knocking a plate over (scene 2); a cup was let go leaning 40 degrees on a tine (scene 0).
+# The dish's lowest point arrives ARRIVE_CLEAR_M above the tallest dish a rack holds, already
+# turned, and comes straight down.
 ARRIVE_CLEAR_M = 0.02
 
 
@@ -465,7 +466,8 @@ def _tallest_in_rack_m() -> float:
 # A tray hangs from a pinch on its top wall and leans in the pads as the arm turns it on edge:
 # 1.4 to 4.3 degrees when it came down straight beside a tray standing 5 mm away (in
 # physics, tests/test_station.py), its bottom edge 7-20 mm to the side, onto that tray's top.
-# Plates stand between tines, which keep them apart.
+# Plates stand between tines, which keep them apart; the other dishes (bowls, cups, glasses:
+# their lean not measured) are kept as far from their neighbours as trays.
 LEAN_SWING_M = 0.015
 
 
@@ -476,8 +478,8 @@ def _arrive_from_above(model, q_above, X_above: RigidTransform, X_GO: RigidTrans
     the held dish's lowest point ARRIVE_CLEAR_M above the tallest dish its rack may hold, the
     rack's floor lying `floor_below_m` (negative) from that point with the hand at X_above.
     [] when X_above is high enough already, the arm cannot reach the pose above it, or a
-    tray would come down within LEAN_SWING_M of a dish `beside` its place (boxes: centre,
-    half-extents): it then arrives at X_above directly."""
+    dish not held by tines would come down within LEAN_SWING_M of a dish `beside` its place
+    (boxes: centre, half-extents): it then arrives at X_above directly."""
     rise = floor_below_m + _tallest_in_rack_m() + ARRIVE_CLEAR_M
     if rise <= 0.0:
         return []

@@ -161,8 +161,9 @@ def without_masked(p: Perceived, masks: list[DishMask]) -> Perceived:
 
 @dataclass(frozen=True)
 class PlacedDish:
-    """A dish the arm set down in a rack, its check passed: the episode remembers it there,
-    for the cameras may not see it (a small plate behind a big one, under the other rack)."""
+    """A dish the arm set down in a rack, its check passed or seen fallen over at its place:
+    the episode remembers it there, for the cameras may not see it (a small plate behind a big
+    one, under the other rack) or may not see it as a dish (fallen over)."""
 
     category: str
     rack: str
@@ -175,8 +176,9 @@ REMEMBERED = "not seen now: remembered where the arm placed it"
 def with_remembered(p: Perceived, placed: list[PlacedDish]) -> Perceived:
     """The observation plus the placed dishes it lacks, at their candidates: per rack and
     category, as many as were placed less those seen there (a dish seen away from its
-    candidate, fallen over, is that dish seen: none is added for it). Only pulled-out racks,
-    as the observation shows no other. The added dishes' detections have no points."""
+    candidate is that dish seen: none is added for it; one fallen over is not seen as a dish).
+    Only pulled-out racks, as the observation shows no other. The added dishes' detections
+    have no points."""
     if not placed:
         return p
     seen: dict[tuple[str, str], list[int]] = {}
