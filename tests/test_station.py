@@ -668,9 +668,8 @@ def test_two_trays_set_down_side_by_side_stand_where_the_expert_puts_them():
         state.apply(Action("place", i, "bottom", cand.index))
         grasps = G.select_grasps(model, cat, pose, q, top_k=12)
         # The trays already in the rack, as the closed loop passes its perceived neighbours.
-        half = np.asarray(category(cat).half_extents_m)
-        beside = [(dish_poses(station, ctx)[n].translation(),
-                   np.abs(dish_poses(station, ctx)[n].rotation().matrix()) @ half) for n, _ in placed]
+        half, X_W = np.asarray(category(cat).half_extents_m), dish_poses(station, ctx)
+        beside = [(X_W[n].translation(), np.abs(X_W[n].rotation().matrix()) @ half) for n, _ in placed]
         _, plan = plan_place(model, cat, pose, rack_target_W("bottom", cand, out), q, t, grasps, "bottom",
                              beside)
         plan = motions.retime(plan)

@@ -77,6 +77,12 @@ def palm_clear(X_WG: RigidTransform, boxes) -> bool:
     return not boxes or not hits_boxes(_apply(X_WG, palm_points_G()), boxes)
 
 
+def held_dish_clear(X_WG: RigidTransform, X_GO: RigidTransform, category_name: str, boxes,
+                    margin_m: float = MARGIN_M) -> bool:
+    """Whether the dish held at X_WG X_GO keeps `margin_m` from `boxes` (centre, half-extents)."""
+    return not boxes or not hits_boxes(_apply(X_WG @ X_GO, dish_points_O(category_name)), boxes, margin_m)
+
+
 def _apply(X: RigidTransform, p: np.ndarray) -> np.ndarray:
     return (X.rotation().matrix() @ p.T).T + X.translation()
 

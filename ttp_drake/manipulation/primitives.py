@@ -20,7 +20,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
-from ttp_drake.manipulation.clearance import dish_points_O, hits_boxes, holding_clear, palm_clear
+from ttp_drake.manipulation.clearance import held_dish_clear, holding_clear, palm_clear
 from ttp_drake.manipulation.grasps import Grasp, yaw_of
 from ttp_drake.manipulation.joint_planner import rrt_connect
 from ttp_drake.manipulation.keyframes import PINCH, RELEASE, CannotExecute, Keyframes
@@ -486,12 +486,10 @@ def _arrive_from_above(model, q_above, X_above: RigidTransform, X_GO: RigidTrans
     X_high = RigidTransform(X_above.rotation(), X_above.translation() + [0.0, 0.0, rise])
     if not holding_clear(X_high, X_GO, category_name, 0.0):
         return []
-    if category_name not in layout.IN_TINES and beside:
-        pts_O = dish_points_O(category_name)
-        for u in np.linspace(0.0, 1.0, 9):
-            X = RigidTransform(X_above.rotation(), X_above.translation() + [0.0, 0.0, u * rise]) @ X_GO
-            if hits_boxes((X.rotation().matrix() @ pts_O.T).T + X.translation(), beside, LEAN_SWING_M):
-                return []
+    if category_name not in layout.IN_TINES and not all(
+            held_dish_clear(RigidTransform(X_above.rotation(), X_above.translation() + [0.0, 0.0, u * rise]),
+                            X_GO, category_name, beside, LEAN_SWING_M) for u in np.linspace(0.0, 1.0, 9)):
+        return []
     try:
         q_high = motions.solve_ik(model, X_high, q_above)
         return motions.straight_line(model, X_high, X_above, q_high, 0.0, 0.6 + 4.0 * rise, 0.0)
